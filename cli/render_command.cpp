@@ -1,4 +1,5 @@
-// `specshade render SCENE --path spectral|rgb -o OUT.exr [--png OUT.png]`: one scene, one path.
+// `specshade render SCENE --path spectral|rgb|exact|auto -o OUT.exr [--png OUT.png]
+// [--explain] [--tolerance DE00]`: one scene, one path.
 #include <chrono>
 #include <memory>
 
@@ -7,6 +8,7 @@
 #include "shading/exr_io.hpp"
 #include "shading/figure_sheets.hpp"
 #include "shading/png_io.hpp"
+#include "shading/render_plan.hpp"
 #include "shading/scene_json.hpp"
 #include "spectral/errors.hpp"
 
@@ -22,6 +24,8 @@ struct RenderCommandOptions {
   std::string spectral_exr;
   std::string display = "paper";
   bool half = false;
+  bool explain = false;
+  double tolerance = 1e-3;
 };
 
 }  // namespace
@@ -30,9 +34,15 @@ Command add_render_command(CLI::App& app) {
   auto o = std::make_shared<RenderCommandOptions>();
   auto* sub = app.add_subcommand("render", "Render a scene file on the spectral or the RGB path");
   sub->add_option("SCENE", o->scene, "Scene file (JSON; see shading/SCENES.md)")->required();
-  sub->add_option("--path", o->path, "spectral (S(λ) per pixel, integrated) or rgb (the paper's shortcut)")
-      ->check(CLI::IsMember({"spectral", "rgb"}))
+  sub->add_option("--path", o->path,
+                  "spectral (S(λ) per pixel, integrated), rgb (the paper's shortcut), exact (the 1 nm spectral answer "
+                  "from per-scene integrals, to --tolerance) or auto (rgb where it is exact for the scene, else exact)")
+      ->check(CLI::IsMember({"spectral", "rgb", "exact", "auto"}))
       ->capture_default_str();
+  sub->add_option("--tolerance", o->tolerance, "Exact path: ΔE00 tolerance against 1 nm brute force")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub->add_flag("--explain", o->explain, "Print the render plan: what is evaluated and what is skipped, and why");
   sub->add_option("-o,--output", o->output, "Linear OpenEXR output (CIE 1931 RGB, chromaticities attribute set)")->required();
   sub->add_option("--png", o->png, "Also write a PNG for viewing through the display mode");
   sub->add_option("--display", o->display, "PNG display: paper (CIE RGB shown directly, N levels) or colorimetric (sRGB via OpenColorIO)")
@@ -43,7 +53,13 @@ Command add_render_command(CLI::App& app) {
   return {sub, [o](std::ostream& out, std::ostream& err) {
             const Scene scene = read_scene_file(o->scene);
             RenderOptions options;
-            options.path = parse_evaluation_path(o->path);
+            options.path = o->path == "auto" ? automatic_path(scene) : parse_evaluation_path(o->path);
+            options.delta_E00_tolerance = o->tolerance;
+            if (o->path == "auto")
+              err << "specshade render: --path auto chose " << to_string(options.path)
+                  << (options.path == EvaluationPath::RGBShortcut ? " (exact for this scene)\n"
+                                                                  : " (the RGB path is not exact for this scene)\n");
+            if (o->explain) err << explain_plan(scene, plan_render(scene), options.path);
             if (!o->spectral_exr.empty() && options.path != EvaluationPath::Spectral)
               throw InvalidArgument("--spectral-exr needs --path spectral");
             options.keep_spectrum = !o->spectral_exr.empty();
@@ -66,8 +82,10 @@ Command add_render_command(CLI::App& app) {
               write_spectral_exr(o->spectral_exr, *r.spectrum, r.cie_rgb, CIE_RGB_chromaticities());
               out << o->spectral_exr << "\n";
             }
-            err << "specshade render: " << scene.width << " x " << scene.height << " on the " << o->path << " path in "
-                << seconds << " s";
+            err << "specshade render: " << scene.width << " x " << scene.height << " on the " << to_string(options.path)
+                << " path in " << seconds << " s (set-up " << r.setup_seconds << " s, pixels " << r.pixel_seconds << " s";
+            if (options.path == EvaluationPath::Exact) err << ", " << r.fresnel_tables << " Fresnel tables";
+            err << ")";
             if (!o->png.empty()) err << "; " << clipped << " pixels clipped by the " << o->display << " display";
             err << "\n";
           }};

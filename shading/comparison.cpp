@@ -26,7 +26,7 @@ SceneComparison compare_scene(const Scene& scene, RGBLights assumption) {
   RenderOptions spectral_options;
   spectral_options.path = EvaluationPath::Spectral;
   RenderOptions rgb_options;
-  rgb_options.path = EvaluationPath::RGB;
+  rgb_options.path = EvaluationPath::RGBShortcut;
   rgb_options.rgb_lights = assumption;
   double seconds_spectral = 0, seconds_rgb = 0;
   Render spectral = timed_render(scene, spectral_options, seconds_spectral);

@@ -33,7 +33,8 @@ Value phong(const Value& ambient_object, std::span<const LitTerm<Value>> lights,
   Value c = p.d * ambient_object;
   for (const auto& l : lights) {
     if (!l.geometry.lit) continue;
-    c += l.weight * ((1.0 - p.d) * l.geometry.cos_theta * l.object + p.W * phong_highlight(l.geometry, p.n) * l.light);
+    c += (l.weight * (1.0 - p.d) * l.geometry.cos_theta) * l.object;
+    if (p.W != 0.0) c += (l.weight * p.W * phong_highlight(l.geometry, p.n)) * l.light;  // W = 0: no highlight to compute
   }
   return c;
 }
@@ -53,6 +54,7 @@ Value phong_diffuse(const Value& ambient_object, std::span<const LitTerm<Value>>
 template <class Value>
 Value blend_highlights(const Value& base, std::span<const LitTerm<Value>> lights, const Value& white, double W,
                        double n) {
+  if (W == 0.0) return base;  // no highlight
   double keep = 1.0;
   for (const auto& l : lights) keep *= 1.0 - W * phong_highlight(l.geometry, n);
   return white - keep * (white - base);

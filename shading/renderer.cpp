@@ -1,23 +1,39 @@
 #include "shading/renderer.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <exception>
-#include <limits>
 #include <thread>
 
-#include "shading/spectral_grid.hpp"
+#include "shading/approximations.hpp"
+#include "shading/exact_terms.hpp"
+#include "shading/prepared_scene.hpp"
+#include "shading/ray_hits.hpp"
+#include "shading/render_plan.hpp"
 #include "spectral/errors.hpp"
 
 namespace specshade {
 
 EvaluationPath parse_evaluation_path(std::string_view name) {
   if (name == "spectral") return EvaluationPath::Spectral;
-  if (name == "rgb") return EvaluationPath::RGB;
-  throw InvalidArgument("unknown evaluation path '" + std::string(name) + "' (expected spectral or rgb)");
+  if (name == "rgb") return EvaluationPath::RGBShortcut;
+  if (name == "exact") return EvaluationPath::Exact;
+  throw InvalidArgument("unknown evaluation path '" + std::string(name) + "' (expected spectral, rgb or exact)");
 }
 
-std::string to_string(EvaluationPath path) { return path == EvaluationPath::Spectral ? "spectral" : "rgb"; }
+std::string to_string(EvaluationPath path) {
+  switch (path) {
+    case EvaluationPath::Spectral: return "spectral";
+    case EvaluationPath::RGBShortcut: return "rgb";
+    case EvaluationPath::Exact: return "exact";
+  }
+  return "?";
+}
+
+EvaluationPath automatic_path(const Scene& scene) {
+  return scene_approximations(scene, RGBLights::Actual).empty() ? EvaluationPath::RGBShortcut : EvaluationPath::Exact;
+}
 
 RGBLights parse_rgb_lights(std::string_view name) {
   if (name == "actual") return RGBLights::Actual;
@@ -37,211 +53,100 @@ std::string to_string(RGBLights lights) {
 
 namespace {
 
-// What each representation knows of one object: the λ-dependent products of the models.
-template <class Value>
-struct ObjectTerms {
-  Value ambient_object;             // C I_a           | C_0 under the ambient light
-  std::vector<Value> object_light;  // C I_e           | C_0e
-  std::vector<Value> light;         // I_e (Y = 1)     | C_se
-};
+// What differs between the evaluation paths, for shade() below: where an object's terms come
+// from, how the light behind a filter is filtered, and the Fresnel-weighted light of a metal.
 
-struct PreparedObject {
-  const SceneObject* object = nullptr;
-  ObjectTerms<Spectrum> spectral;
-  ObjectTerms<RGB> rgb;
-  // Transmission of a filtering translucent object: T(λ) = its colour; in RGB the colour of T
-  // under the white relative to the white, channel by channel.
-  Spectrum transmission_spectral;
-  RGB transmission_rgb;
-  Spectrum reflectance;  // C(λ), R(λ) for metals
-  Spectrum n, k;         // complex index on the grid (metals with measured data)
-  bool has_complex_index = false;
-};
-
-struct Prepared {
-  SpectralGrid grid;
-  std::vector<Spectrum> lights;  // I_e at Y = 1
-  Spectrum ambient;              // I_a at Y = ambient_scale
-  Spectrum white_spectrum;
-  RGB white_rgb;
-  Spectrum background_spectrum;
-  RGB background_rgb;
-  std::vector<PreparedObject> objects;
-  std::vector<Eigen::Vector3d> light_directions;
-  std::vector<double> light_weights;
-};
-
-Spectrum unit_luminance(const SpectralGrid& grid, const SpectralDistribution& sd, const std::string& what) {
-  Spectrum s = grid.sample(sd);
-  const double Y = grid.luminance(s);
-  if (!(Y > 0.0)) throw InvalidArgument(what + " has no luminance on " + grid.shape().to_string());
-  return s / Y;
-}
-
-Prepared prepare(const Scene& scene, RGBLights rgb_lights) {
-  Prepared p{SpectralGrid(scene.wavelengths), {}, {}, {}, {}, {}, {}, {}, {}, {}};
-  p.white_spectrum = p.grid.constant(1.0) / p.grid.luminance(p.grid.constant(1.0));
-  p.white_rgb = p.grid.integrate(p.white_spectrum);
-  if (scene.lights.empty()) throw InvalidArgument("scene has no lights");
-  for (std::size_t e = 0; e < scene.lights.size(); ++e) {
-    const Light& light = scene.lights[e];
-    p.lights.push_back(unit_luminance(p.grid, light.spectrum, "light " + std::to_string(e) + " (" + light.spectrum_name + ")"));
-    p.light_directions.push_back(light.direction.normalized());
-    p.light_weights.push_back(light.weight);
+// S(λ) per pixel.
+struct SpectralPath {
+  using Value = Spectrum;
+  const PreparedScene& p;
+  const ObjectTerms<Spectrum>& terms(std::size_t i) const { return p.objects[i].spectral; }
+  const Value& white() const { return p.white_spectrum; }
+  const Value& background() const { return p.background_spectrum; }
+  SpectralPath behind(std::size_t) const { return *this; }
+  void filter(Value& behind_value, std::size_t i) const { behind_value *= p.objects[i].transmission_spectral; }
+  Value fresnel_light(std::size_t i, std::size_t e, double cos_theta, FresnelModel model) const {
+    return fresnel_times_light(p.objects[i], e, cos_theta, model);
   }
-  p.ambient = (scene.ambient ? unit_luminance(p.grid, *scene.ambient, "the ambient light") : p.lights.front()) *
-              scene.ambient_scale;
-
-  p.background_spectrum = p.grid.sample(scene.background) * p.lights.front();
-  p.background_rgb = p.grid.integrate(p.background_spectrum);
-  for (const SceneObject& object : scene.objects) {
-    PreparedObject o;
-    o.object = &object;
-    o.reflectance = p.grid.sample(object.material.reflectance);
-    if (object.material.complex_index) {
-      const auto& nk = *object.material.complex_index;
-      o.n = p.grid.sample(nk.channel("n")).max(0.0);
-      o.k = p.grid.sample(nk.channel("k")).max(0.0);
-      o.has_complex_index = true;
-    }
-    const bool metal = object.model.kind == ModelKind::MetalMicrofacet || object.model.kind == ModelKind::MetalHalfVector ||
-                       object.model.kind == ModelKind::MetalMirror;
-    if (metal && object.model.metal.fresnel == FresnelModel::ExactConductor && !o.has_complex_index)
-      throw InvalidArgument("object '" + object.name + "': the conductor Fresnel term needs a metal with n, k data");
-    o.transmission_spectral = o.reflectance;
-    o.transmission_rgb = p.grid.integrate(o.reflectance * p.white_spectrum) / p.white_rgb;
-    o.spectral.ambient_object = o.reflectance * p.ambient;
-    for (const Spectrum& I : p.lights) {
-      o.spectral.object_light.push_back(o.reflectance * I);
-      o.spectral.light.push_back(I);
-    }
-    // The RGB path integrates with the spectra its light assumption substitutes.
-    auto assumed = [&](const Spectrum& actual) -> const Spectrum& {
-      return rgb_lights == RGBLights::Actual ? actual : rgb_lights == RGBLights::Main ? p.lights.front() : p.white_spectrum;
-    };
-    const double ambient_scale = scene.ambient_scale;
-    o.rgb.ambient_object = rgb_lights == RGBLights::Actual
-                               ? p.grid.integrate(o.spectral.ambient_object)
-                               : p.grid.integrate(o.reflectance * assumed(p.ambient) * ambient_scale);
-    for (const Spectrum& I : p.lights) {
-      o.rgb.object_light.push_back(p.grid.integrate(o.reflectance * assumed(I)));
-      o.rgb.light.push_back(p.grid.integrate(assumed(I)));
-    }
-    p.objects.push_back(std::move(o));
-  }
-  return p;
-}
-
-// Ray–shape intersections along −z from (x, y, +∞): the distance parameter z of the hit
-// (larger z is nearer the viewer) and the normal there.
-struct Hit {
-  double z = -std::numeric_limits<double>::infinity();
-  Eigen::Vector3d normal{0, 0, 1};
-  int object = -1;
 };
 
-std::optional<Hit> intersect(const Shape& shape, double x, double y) {
-  if (const auto* sphere = std::get_if<Sphere>(&shape)) {
-    const double dx = x - sphere->centre.x(), dy = y - sphere->centre.y();
-    const double h2 = sphere->radius * sphere->radius - dx * dx - dy * dy;
-    if (!(h2 >= 0.0)) return std::nullopt;
-    Hit hit;
-    hit.z = sphere->centre.z() + std::sqrt(h2);
-    hit.normal = (Eigen::Vector3d(x, y, hit.z) - sphere->centre) / sphere->radius;
-    return hit;
+// The paper's shortcut. In RGB there is no λ: F(λ, θ) ≈ F(λ, 0) folded into C_0
+// (assumption 3), or Schlick's form on the RGB colours, C_0 + (C_s − C_0)(1 − cos θ)^5 (which
+// is the integral of the spectral Schlick term: it is linear in R). eq. (19) and the conductor
+// term need a spectrum, so the RGB path makes assumption 3 for them.
+struct RGBPath {
+  using Value = RGB;
+  const PreparedScene& p;
+  const ObjectTerms<RGB>& terms(std::size_t i) const { return p.objects[i].rgb; }
+  const Value& white() const { return p.white_rgb; }
+  const Value& background() const { return p.background_rgb; }
+  RGBPath behind(std::size_t) const { return *this; }
+  void filter(Value& behind_value, std::size_t i) const { behind_value *= p.objects[i].transmission_rgb; }
+  Value fresnel_light(std::size_t i, std::size_t e, double cos_theta, FresnelModel model) const {
+    const ObjectTerms<RGB>& t = p.objects[i].rgb;
+    if (model == FresnelModel::Schlick) return t.object_light[e] + (t.light[e] - t.object_light[e]) * std::pow(1.0 - cos_theta, 5);
+    return t.object_light[e];
   }
-  const auto& plane = std::get<Plane>(shape);
-  const Eigen::Vector3d n = plane.normal.normalized();
-  if (std::abs(n.z()) < 1e-12) return std::nullopt;  // seen edge-on
-  Hit hit;
-  // n · ((x, y, z) − point) = 0
-  hit.z = plane.point.z() - (n.x() * (x - plane.point.x()) + n.y() * (y - plane.point.y())) / n.z();
-  hit.normal = n;
-  return hit;
-}
+};
 
-// All hits along the ray, nearest first.
-std::vector<Hit> hits_along(const Scene& scene, double x, double y) {
-  std::vector<Hit> hits;
-  for (std::size_t i = 0; i < scene.objects.size(); ++i)
-    if (auto hit = intersect(scene.objects[i].shape, x, y)) {
-      hit->object = static_cast<int>(i);
-      hits.push_back(*hit);
-    }
-  std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return a.z > b.z; });
-  return hits;
-}
-
-// The Fresnel-weighted light F(λ, θ) I_e of a metal, per representation.
-Spectrum fresnel_light(const PreparedObject& o, std::size_t e, double cos_theta, FresnelModel model,
-                       const Spectrum&) {
-  const Spectrum& I = o.spectral.light[e];
-  if (model == FresnelModel::NormalIncidence) return o.spectral.object_light[e];
-  Spectrum F(I.size());
-  for (Eigen::Index i = 0; i < I.size(); ++i) {
-    const double R0 = o.reflectance(i);
+// Integrals of the products, seen through the filter set `mask` (exact_terms.hpp).
+struct ExactPath {
+  using Value = RGB;
+  const ExactTerms& exact;
+  const RenderPlan& plan;
+  const ExactMaskTerms* m;
+  const ExactObjectTerms& object(std::size_t i) const {
+    const auto& o = m->objects[i];
+    if (!o) throw Error("exact path: an object was reached through a filter set the plan did not find");
+    return *o;
+  }
+  const ObjectTerms<RGB>& terms(std::size_t i) const { return object(i).rgb; }
+  const Value& white() const { return m->white; }
+  const Value& background() const { return m->background; }
+  // Behind a filter the products carry its transmission: T(λ) is inside the integrals.
+  ExactPath behind(std::size_t i) const {
+    if (plan.filter_bit[i] < 0) return *this;
+    return {exact, plan, &exact.mask_terms(m->mask | FilterMask{1} << plan.filter_bit[i])};
+  }
+  void filter(Value&, std::size_t) const {}
+  Value fresnel_light(std::size_t i, std::size_t e, double cos_theta, FresnelModel model) const {
+    const ExactObjectTerms& o = object(i);
     switch (model) {
-      case FresnelModel::ExactConductor: F(i) = fresnel(model, cos_theta, o.n(i), o.k(i)); break;
-      case FresnelModel::Schlick: F(i) = fresnel_schlick(cos_theta, R0); break;
-      case FresnelModel::CookTorranceFromR:
-        F(i) = fresnel_dielectric_cook_torrance(cos_theta, index_from_normal_reflectance(R0));
-        break;
-      case FresnelModel::NormalIncidence: F(i) = R0; break;
+      case FresnelModel::NormalIncidence: return o.rgb.object_light[e];
+      case FresnelModel::Schlick:
+        return o.rgb.object_light[e] + (o.rgb.light[e] - o.rgb.object_light[e]) * std::pow(1.0 - cos_theta, 5);
+      case FresnelModel::ExactConductor:
+      case FresnelModel::CookTorranceFromR: return o.fresnel[e](cos_theta);
     }
+    return o.rgb.object_light[e];
   }
-  return F * I;
-}
-
-// In RGB there is no λ: F(λ, θ) ≈ F(λ, 0) folded into C_0 (assumption 3), or Schlick's form
-// on the RGB colours, C_0 + (C_s − C_0)(1 − cos θ)^5. eq. (19) and the conductor term need a
-// spectrum, so the RGB path makes assumption 3 for them.
-RGB fresnel_light(const PreparedObject& o, std::size_t e, double cos_theta, FresnelModel model, const RGB&) {
-  if (model == FresnelModel::Schlick)
-    return o.rgb.object_light[e] + (o.rgb.light[e] - o.rgb.object_light[e]) * std::pow(1.0 - cos_theta, 5);
-  return o.rgb.object_light[e];
-}
-
-template <class Value>
-const ObjectTerms<Value>& terms(const PreparedObject& o) {
-  if constexpr (std::is_same_v<Value, Spectrum>) return o.spectral;
-  else return o.rgb;
-}
-
-template <class Value>
-const Value& transmission(const PreparedObject& o) {
-  if constexpr (std::is_same_v<Value, Spectrum>) return o.transmission_spectral;
-  else return o.transmission_rgb;
-}
-
-template <class Value>
-struct PathValues {
-  const Value& white;
-  const Value& background;
 };
 
-template <class Value>
-Value shade(const Scene& scene, const Prepared& p, const std::vector<Hit>& hits, std::size_t index,
-            const PathValues<Value>& values) {
-  if (index >= hits.size()) return values.background;
+template <class Path>
+typename Path::Value shade(const Path& path, const PreparedScene& p, const RenderPlan& plan, const std::vector<Hit>& hits,
+                           std::size_t index) {
+  using Value = typename Path::Value;
+  if (index >= hits.size()) return path.background();
   const Hit& hit = hits[index];
-  const PreparedObject& o = p.objects[static_cast<std::size_t>(hit.object)];
-  const Model& model = o.object->model;
-  const ObjectTerms<Value>& t = terms<Value>(o);
+  const auto i = static_cast<std::size_t>(hit.object);
+  const Model& model = p.objects[i].object->model;
+  const ObjectTerms<Value>& t = path.terms(i);
+  const std::vector<std::size_t>& active = plan.objects[i].active_lights;  // the others add 0
   const Eigen::Vector3d V(0, 0, 1);
   std::vector<LitTerm<Value>> lights;
-  lights.reserve(p.lights.size());
-  for (std::size_t e = 0; e < p.lights.size(); ++e)
+  lights.reserve(active.size());
+  for (std::size_t e : active)
     lights.push_back({t.object_light[e], t.light[e], p.light_weights[e],
                       ShadingGeometry::from_directions(hit.normal, p.light_directions[e], V)});
   const std::span<const LitTerm<Value>> span(lights);
   switch (model.kind) {
     case ModelKind::Phong: return phong<Value>(t.ambient_object, span, model.phong);
-    case ModelKind::PhongWhiteHighlight: return phong_white_highlight<Value>(t.ambient_object, span, values.white, model.phong);
+    case ModelKind::PhongWhiteHighlight: return phong_white_highlight<Value>(t.ambient_object, span, path.white(), model.phong);
     case ModelKind::Translucent: {
-      Value behind = shade<Value>(scene, p, hits, index + 1, values);
-      if (model.translucency.filter) behind *= transmission<Value>(o);
+      Value behind = shade(path.behind(i), p, plan, hits, index + 1);
+      if (model.translucency.filter) path.filter(behind, i);
       const double cos_view = std::clamp(hit.normal.dot(V), 0.0, 1.0);
-      return translucent<Value>(behind, t.ambient_object, span, values.white, cos_view, model.translucency);
+      return translucent<Value>(behind, t.ambient_object, span, path.white(), cos_view, model.translucency);
     }
     case ModelKind::MetalMicrofacet:
     case ModelKind::MetalHalfVector:
@@ -249,12 +154,13 @@ Value shade(const Scene& scene, const Prepared& p, const std::vector<Hit>& hits,
   }
   // Metals: the per-light term is the Fresnel-weighted light at this pixel's V·H.
   const MetalParameters& m = model.metal;
-  for (std::size_t e = 0; e < lights.size(); ++e)
-    if (lights[e].geometry.lit && lights[e].geometry.has_half_vector)
-      lights[e].object = fresnel_light(o, e, lights[e].geometry.cos_half_view, m.fresnel, values.white);
+  for (std::size_t k = 0; k < lights.size(); ++k)
+    if (lights[k].geometry.lit && lights[k].geometry.has_half_vector)
+      lights[k].object = path.fresnel_light(i, active[k], lights[k].geometry.cos_half_view, m.fresnel);
   const Value ambient = m.d * t.ambient_object;  // I_a = d I_w, R_a = R (assumptions 1, 4)
   if (model.kind == ModelKind::MetalMicrofacet) {
-    auto distribution_for = [&](std::size_t e) {
+    auto distribution_for = [&](std::size_t k) {
+      const std::size_t e = active[k];
       const std::vector<BeckmannLobe>& lobes =
           m.lobes_per_light.empty() ? m.lobes : m.lobes_per_light[std::min(e, m.lobes_per_light.size() - 1)];
       return [&lobes](double cos_alpha) { return two_lobe_beckmann(lobes, cos_alpha); };
@@ -262,7 +168,8 @@ Value shade(const Scene& scene, const Prepared& p, const std::vector<Hit>& hits,
     return metal_microfacet<Value>(ambient, span, distribution_for,
                                    m.normalised ? kEq12SpecularScale : kEq11SpecularScale);
   }
-  auto lobes_for = [&](std::size_t e) {
+  auto lobes_for = [&](std::size_t k) {
+    const std::size_t e = active[k];
     if (m.cosine_lobes_per_light.empty()) return std::span<const CosineLobe>();
     return std::span<const CosineLobe>(m.cosine_lobes_per_light[std::min(e, m.cosine_lobes_per_light.size() - 1)]);
   };
@@ -271,58 +178,22 @@ Value shade(const Scene& scene, const Prepared& p, const std::vector<Hit>& hits,
                                                                             : CosinePowerForm::MirrorDirection);
 }
 
-// Replaces anything non-finite by 0 (no NaN or Inf leaves the renderer) and reports it.
+// Replaces anything non-finite by 0 (no NaN or Inf leaves the renderer).
 template <class Value>
-bool make_finite(Value& v) {
-  if (v.allFinite()) return true;
-  v = v.unaryExpr([](double x) { return std::isfinite(x) ? x : 0.0; });
-  return false;
+void make_finite(Value& v) {
+  if (!v.allFinite()) v = v.unaryExpr([](double x) { return std::isfinite(x) ? x : 0.0; });
 }
 
-}  // namespace
-
-Render render(const Scene& scene, const RenderOptions& options) {
-  validate_image_size(scene.width, scene.height, "scene image");
-  const Prepared p = prepare(scene, options.rgb_lights);
-  Render out{ImageRGB(scene.width, scene.height), std::vector<std::uint8_t>(static_cast<std::size_t>(scene.width) * scene.height, 0),
-             std::nullopt};
-  if (options.path == EvaluationPath::Spectral && options.keep_spectrum)
-    out.spectrum.emplace(scene.width, scene.height, p.grid.wavelengths_nm());
-  const double pixel_size = scene.camera.view_width / scene.width;
-  const PathValues<Spectrum> spectral_values{p.white_spectrum, p.background_spectrum};
-  const PathValues<RGB> rgb_values{p.white_rgb, p.background_rgb};
-
-  auto render_rows = [&](int first_row, int step) {
-    for (int y = first_row; y < scene.height; y += step) {
-      for (int x = 0; x < scene.width; ++x) {
-        // Pixel centres; y up in the scene, down in the image.
-        const double sx = scene.camera.centre.x() + (x + 0.5 - 0.5 * scene.width) * pixel_size;
-        const double sy = scene.camera.centre.y() + (0.5 * scene.height - y - 0.5) * pixel_size;
-        const auto hits = hits_along(scene, sx, sy);
-        RGB rgb;
-        if (options.path == EvaluationPath::Spectral) {
-          Spectrum S = shade<Spectrum>(scene, p, hits, 0, spectral_values);
-          make_finite(S);
-          rgb = p.grid.integrate(S);
-          if (out.spectrum) {
-            auto pixel = out.spectrum->spectrum(x, y);
-            for (Eigen::Index i = 0; i < S.size(); ++i) pixel[static_cast<std::size_t>(i)] = static_cast<float>(S(i));
-          }
-        } else {
-          rgb = shade<RGB>(scene, p, hits, 0, rgb_values);
-        }
-        make_finite(rgb);
-        out.cie_rgb.at(x, y) = rgb.cast<float>();
-        out.coverage[static_cast<std::size_t>(y) * scene.width + x] = hits.empty() ? 0 : 1;
-      }
-    }
-  };
-  // Rows are interleaved over the threads; an exception in any of them is rethrown here.
-  const int threads = std::max(1, options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency()));
+// Runs rows(first_row, step) on the threads, rows interleaved; an exception in any of them
+// is rethrown here.
+template <class Rows>
+void run_on_threads(int requested_threads, const Rows& rows) {
+  const int threads =
+      std::max(1, requested_threads > 0 ? requested_threads : static_cast<int>(std::thread::hardware_concurrency()));
   std::vector<std::exception_ptr> errors(static_cast<std::size_t>(threads));
   auto guarded = [&](int t) {
     try {
-      render_rows(t, threads);
+      rows(t, threads);
     } catch (...) {
       errors[static_cast<std::size_t>(t)] = std::current_exception();
     }
@@ -333,6 +204,62 @@ Render render(const Scene& scene, const RenderOptions& options) {
   for (auto& w : workers) w.join();
   for (const auto& error : errors)
     if (error) std::rethrow_exception(error);
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+Render render(const Scene& scene, const RenderOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const RenderPlan plan = plan_render(scene);
+  const bool exact = options.path == EvaluationPath::Exact;
+  // The exact path integrates on 1 nm over the scene's range, with every light's own spectrum.
+  const SpectralShape wavelengths =
+      exact ? SpectralShape{scene.wavelengths.start_nm, scene.wavelengths.end_nm, 1.0} : scene.wavelengths;
+  const PreparedScene p = prepare_scene(scene, wavelengths, exact ? RGBLights::Actual : options.rgb_lights);
+  std::optional<ExactTerms> exact_terms;
+  if (exact) exact_terms.emplace(scene, p, plan, options.delta_E00_tolerance);
+
+  Render out{ImageRGB(scene.width, scene.height),
+             std::vector<std::uint8_t>(static_cast<std::size_t>(scene.width) * static_cast<std::size_t>(scene.height), 0),
+             std::nullopt, 0, 0, exact_terms ? exact_terms->table_count() : 0};
+  if (options.path == EvaluationPath::Spectral && options.keep_spectrum)
+    out.spectrum.emplace(scene.width, scene.height, p.grid.wavelengths_nm());
+  out.setup_seconds = seconds_since(start);
+  const auto pixels_start = std::chrono::steady_clock::now();
+
+  auto render_rows = [&](int first_row, int step) {
+    std::vector<Hit> hits;
+    for (int y = first_row; y < scene.height; y += step) {
+      for (int x = 0; x < scene.width; ++x) {
+        const Eigen::Vector2d c = pixel_centre(scene, x, y);
+        hits_along(scene, c.x(), c.y(), hits);
+        RGB rgb;
+        if (options.path == EvaluationPath::Spectral) {
+          Spectrum S = hits.empty() ? p.background_spectrum : shade(SpectralPath{p}, p, plan, hits, 0);
+          make_finite(S);
+          rgb = hits.empty() ? p.background_rgb : RGB(p.grid.integrate(S));
+          if (out.spectrum) {
+            auto pixel = out.spectrum->spectrum(x, y);
+            for (Eigen::Index i = 0; i < S.size(); ++i) pixel[static_cast<std::size_t>(i)] = static_cast<float>(S(i));
+          }
+        } else if (exact) {
+          rgb = shade(ExactPath{*exact_terms, plan, &exact_terms->mask_terms(0)}, p, plan, hits, 0);
+        } else {
+          rgb = hits.empty() ? p.background_rgb : shade(RGBPath{p}, p, plan, hits, 0);
+        }
+        make_finite(rgb);
+        out.cie_rgb.at(x, y) = rgb.cast<float>();
+        out.coverage[static_cast<std::size_t>(y) * static_cast<std::size_t>(scene.width) + static_cast<std::size_t>(x)] =
+            hits.empty() ? 0 : 1;
+      }
+    }
+  };
+  run_on_threads(options.threads, render_rows);
+  out.pixel_seconds = seconds_since(pixels_start);
   return out;
 }
 

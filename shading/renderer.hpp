@@ -1,10 +1,15 @@
 #pragma once
-// Renders a Scene on one of two evaluation paths (PAPER.md §2, eq. (1) → (2)):
+// Renders a Scene on one of three evaluation paths (PAPER.md §2, eq. (1) → (2)):
 // - Spectral: S(λ) per pixel from the models on spectra (Fresnel per wavelength for metals),
-//   then integrated against r̄ḡb̄;
+//   then integrated against r̄ḡb̄ — the brute force, on the scene's wavelength grid;
 // - RGB: the paper's shortcut — C_0 and C_s integrated once per object and light, the
-//   models evaluated on those RGB colours (metals with F(λ, θ) ≈ F(λ, 0), or Schlick on RGB).
-// Both paths call the same model code (phong.hpp, translucency.hpp, metal.hpp).
+//   models evaluated on those RGB colours (metals with F(λ, θ) ≈ F(λ, 0), or Schlick on RGB);
+// - Exact: the spectral answer at 1 nm without a spectrum per pixel — every product of
+//   spectra the scene uses integrated once, Fresnel integrals tabulated over cos θ to a ΔE00
+//   tolerance (exact_terms.hpp).
+// All paths call the same model code (phong.hpp, translucency.hpp, metal.hpp), and all start
+// from a plan (render_plan.hpp): lights that reach no visible point of an object are not
+// evaluated for it, pixels that show only the background are not shaded.
 //
 // Values are the normalised colours C̄ of eq. (4) in the CIE 1931 RGB system: every light
 // spectrum is scaled to luminance Y = 1 before its weight a_e, and the display white C̄_max
@@ -27,7 +32,7 @@
 
 namespace specshade {
 
-enum class EvaluationPath { Spectral, RGB };
+enum class EvaluationPath { Spectral, RGBShortcut, Exact };
 
 // Which light spectra the RGB path integrates C_0 and C_s with (the spectral path always uses
 // every light's own spectrum):
@@ -40,21 +45,29 @@ enum class RGBLights { Actual, Main, White };
 RGBLights parse_rgb_lights(std::string_view name);  // "actual", "main", "white"
 std::string to_string(RGBLights lights);
 
-// "spectral" / "rgb". Throws InvalidArgument.
+// "spectral" / "rgb" / "exact". Throws InvalidArgument.
 EvaluationPath parse_evaluation_path(std::string_view name);
 std::string to_string(EvaluationPath path);
+
+// `--path auto`: RGB where it is provably exact for the scene (scene_approximations with
+// every light's own spectrum is empty), the exact path otherwise.
+EvaluationPath automatic_path(const Scene& scene);
 
 struct RenderOptions {
   EvaluationPath path = EvaluationPath::Spectral;
   RGBLights rgb_lights = RGBLights::Actual;  // RGB path only
   bool keep_spectrum = false;  // spectral path: also return S̄(λ) per pixel
   int threads = 0;             // 0: std::thread::hardware_concurrency()
+  double delta_E00_tolerance = 1e-3;  // exact path: against the 1 nm spectral path
 };
 
 struct Render {
   ImageRGB cie_rgb;                       // C̄ per pixel, linear CIE 1931 RGB
   std::vector<std::uint8_t> coverage;     // 1 where a ray hit an object, row-major
   std::optional<SpectralImage> spectrum;  // S̄(λ), spectral path with keep_spectrum
+  double setup_seconds = 0;   // planning, sampling spectra, integrating products, tables
+  double pixel_seconds = 0;   // shading every pixel
+  std::size_t fresnel_tables = 0;  // exact path: tables built
 };
 
 // Throws InvalidArgument for a scene the renderer cannot evaluate (a light or ambient of zero

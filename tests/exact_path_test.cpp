@@ -1,0 +1,136 @@
+// The exact path (issue 5): per-scene integrals of the products of spectra and tabulated
+// Fresnel integrals give the 1 nm spectral answer within the requested ΔE00 tolerance.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <random>
+
+#include "shading/colour_error.hpp"
+#include "shading/error_statistics.hpp"
+#include "shading/exact_terms.hpp"
+#include "shading/fresnel_integral_table.hpp"
+#include "shading/metal_ior.hpp"
+#include "shading/paper_figures.hpp"
+#include "shading/renderer.hpp"
+#include "shading/scene_json.hpp"
+#include "spectral/errors.hpp"
+#include "spectral/illuminants.hpp"
+
+namespace specshade {
+namespace {
+
+Scene paper_scene(const std::string& name, int width = 256, int height = 160) {
+  Scene s = read_scene_file((std::filesystem::path(SPECSHADE_SOURCE_DIR) / "data" / "scenes" / name).string());
+  s.width = width;
+  s.height = height;
+  return s;
+}
+
+// The brute-force reference: the spectral path on 1 nm over the scene's range.
+Render brute_force_1nm(Scene scene) {
+  scene.wavelengths.interval_nm = 1.0;
+  return render(scene, {EvaluationPath::Spectral});
+}
+
+ErrorStatistics delta_E00(const Render& reference, const Render& test) {
+  const DeltaEImage d = delta_E00_image(reference.cie_rgb, test.cie_rgb, cie_rgb_display_white_XYZ());
+  EXPECT_EQ(d.non_finite_count, 0u);
+  return error_statistics(d.delta_E, reference.coverage);
+}
+
+Render exact(const Scene& scene, double tolerance = 1e-3) {
+  RenderOptions o{EvaluationPath::Exact};
+  o.delta_E00_tolerance = tolerance;
+  return render(scene, o);
+}
+
+// The three scenes of data/scenes/: conductor Fresnel under D65 and A (three lights), a
+// filtering translucent sphere under F11, Phong under A.
+TEST(ExactPath, MatchesOneNanometreBruteForceOnThePaperScenes) {
+  for (const char* name : {"paper_metals_under_D65_and_A.json", "paper_translucency_under_F11.json",
+                           "paper_colours_under_A.json"}) {
+    const Scene scene = paper_scene(name);
+    const Render reference = brute_force_1nm(scene);
+    const Render x = exact(scene);
+    const ErrorStatistics e = delta_E00(reference, x);
+    EXPECT_LE(e.max, 1e-3) << name;
+    EXPECT_GT(e.count, 10000u) << name;
+    std::printf("[ measured ] exact path vs 1 nm brute force, %s: max dE00 %.3g, mean %.3g; %zu Fresnel tables\n", name,
+                e.max, e.mean, x.fresnel_tables);
+  }
+}
+
+// A looser tolerance builds smaller tables and still holds; eq. (19) with R of gold (n ≈ 40
+// in the red: a narrow dip near grazing incidence) is the hardest case for the tables.
+TEST(ExactPath, ToleranceIsMetForEveryRequestedLevel) {
+  Scene scene = paper_scene("paper_metals_under_D65_and_A.json", 192, 120);
+  for (auto& o : scene.objects) o.model.metal.fresnel = FresnelModel::CookTorranceFromR;
+  const Render reference = brute_force_1nm(scene);
+  for (double tolerance : {1e-4, 1e-3, 1e-2, 1e-1}) {
+    const Render x = exact(scene, tolerance);
+    const ErrorStatistics e = delta_E00(reference, x);
+    EXPECT_LE(e.max, tolerance) << tolerance;
+    std::printf("[ measured ] exact path, eq. (19) metals, tolerance %.0e: max dE00 %.3g\n", tolerance, e.max);
+  }
+}
+
+// Where no table is needed (filters, Phong, Schlick, F(λ, 0)) the exact path is the 1 nm
+// spectral path up to float storage.
+TEST(ExactPath, EqualsSpectralWithoutFresnelTables) {
+  Scene scene = paper_scene("paper_translucency_under_F11.json", 160, 100);
+  Scene metals = paper_scene("paper_metals_under_D65_and_A.json", 160, 100);
+  for (auto& o : metals.objects) o.model.metal.fresnel = FresnelModel::Schlick;
+  for (const Scene* s : {&scene, &metals}) {
+    const Render reference = brute_force_1nm(*s);
+    const Render x = exact(*s);
+    EXPECT_EQ(x.fresnel_tables, 0u);
+    double worst = 0;
+    for (int y = 0; y < s->height; ++y)
+      for (int xx = 0; xx < s->width; ++xx) {
+        const Eigen::Array3f a = reference.cie_rgb.at(xx, y), b = x.cie_rgb.at(xx, y);
+        worst = std::max(worst, double(((a - b).abs() / a.abs().max(1e-3f)).maxCoeff()));
+      }
+    EXPECT_LT(worst, 1e-5);
+  }
+}
+
+// The table's own bound: at random angles the interpolation error stays within a small
+// multiple of the tolerance it was built for (the check is at interval midpoints).
+TEST(FresnelIntegralTable, InterpolationErrorAtRandomAngles) {
+  const SpectralGrid grid({380, 780, 1});
+  const MultiSpectralDistributions nk = metal_ior("Au");
+  const Spectrum n = grid.sample(nk.channel("n")), k = grid.sample(nk.channel("k"));
+  const Spectrum I = grid.sample(illuminant("A"));
+  auto G = [&](double c) {
+    Spectrum F(n.size());
+    for (Eigen::Index i = 0; i < n.size(); ++i) F(i) = fresnel_conductor(c, n(i), k(i));
+    return RGB(grid.integrate(F * I));
+  };
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (double tolerance : {1e-3, 1e-5, 1e-7}) {
+    const FresnelIntegralTable table = FresnelIntegralTable::build(G, tolerance);
+    EXPECT_LE(table.achieved_relative_error(), tolerance);
+    double worst = 0;
+    for (int i = 0; i < 2000; ++i) {
+      const double c = u(rng);
+      const RGB g = G(c);
+      worst = std::max(worst, (table(c) - g).abs().maxCoeff() / CIE_RGB_luminance(g));
+    }
+    EXPECT_LE(worst, 4 * tolerance) << tolerance;
+    std::printf("[ measured ] gold conductor table, tolerance %.0e: %d intervals, max relative error at 2000 random "
+                "angles %.3g\n",
+                tolerance, table.intervals(), worst);
+  }
+  // Nodes include both ends: normal and grazing incidence are reproduced exactly.
+  const FresnelIntegralTable table = FresnelIntegralTable::build(G, 1e-3);
+  EXPECT_TRUE(((table(1.0) - G(1.0)).abs() <= 1e-15 * G(1.0).abs().maxCoeff()).all());
+  EXPECT_TRUE(((table(0.0) - G(0.0)).abs() <= 1e-15 * G(0.0).abs().maxCoeff()).all());
+  EXPECT_TRUE(table(std::nan("")).allFinite());
+  EXPECT_THROW(FresnelIntegralTable::build(G, 0.0), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace specshade
