@@ -13,14 +13,14 @@ namespace {
 Spectrum unit_luminance(const SpectralGrid& grid, const SpectralDistribution& sd, const std::string& what) {
   Spectrum s = grid.sample(sd);
   const double Y = grid.luminance(s);
-  if (!(Y > 0.0)) throw InvalidArgument(what + " has no luminance on " + grid.shape().to_string());
+  if (!(Y > 0.0)) throw InvalidArgument(what + " has no luminance on the " + grid.name());
   return s / Y;
 }
 
 }  // namespace
 
-PreparedScene prepare_scene(const Scene& scene, const SpectralShape& wavelengths, RGBLights rgb_lights) {
-  PreparedScene p{SpectralGrid(wavelengths), {}, {}, {}, {}, {}, {}, {}, {}, {}};
+PreparedScene prepare_scene(const Scene& scene, const SpectralGrid& grid, RGBLights rgb_lights) {
+  PreparedScene p{grid, {}, {}, {}, {}, {}, {}, {}, {}, {}};
   p.white_spectrum = p.grid.constant(1.0) / p.grid.luminance(p.grid.constant(1.0));
   p.white_rgb = p.grid.integrate(p.white_spectrum);
   if (scene.lights.empty()) throw InvalidArgument("scene has no lights");

@@ -50,10 +50,10 @@ struct PreparedScene {
   std::vector<double> light_weights;              // a_e
 };
 
-// Samples the scene on `wavelengths` (normally scene.wavelengths); the RGB terms are
+// Samples the scene on `grid` (normally SpectralGrid(scene.wavelengths)); the RGB terms are
 // integrated with the spectra the light assumption substitutes. Throws InvalidArgument for a
 // scene without lights, a light or ambient of zero luminance, or a conductor Fresnel term
 // without n, k data.
-PreparedScene prepare_scene(const Scene& scene, const SpectralShape& wavelengths, RGBLights rgb_lights);
+PreparedScene prepare_scene(const Scene& scene, const SpectralGrid& grid, RGBLights rgb_lights);
 
 }  // namespace specshade

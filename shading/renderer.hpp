@@ -22,6 +22,7 @@
 // frontally by the main light: S = C_bg(λ) I_main(λ).
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -53,12 +54,31 @@ std::string to_string(EvaluationPath path);
 // every light's own spectrum is empty), the exact path otherwise.
 EvaluationPath automatic_path(const Scene& scene);
 
+class SpectralGrid;
+
+// How the spectral path samples S(λ) (issue 5: run time against error):
+// - Grid: every pixel on one point rule — the scene's uniform wavelengths (brute force), or
+//   RenderOptions::grid (Gaussian quadrature, ASTM E2022 weights, another interval);
+// - HeroWavelength: Monte Carlo over the 1 nm grid, per pixel M samples of one uniformly drawn
+//   hero wavelength and three companions spaced N/4 bands apart (Wilkie et al. 2014; pbrt-v4,
+//   Mitsuba 3) — unbiased for the 1 nm sum;
+// - LinearBasis: every spectrum as m coefficients on an orthonormal basis from the scene's
+//   own 1 nm products (Peercy 1993): products with a transmission are m × m matrices,
+//   metals' F(λ, θ) I_e(λ) is projected per pixel.
+enum class SpectralSampling { Grid, HeroWavelength, LinearBasis };
+
 struct RenderOptions {
   EvaluationPath path = EvaluationPath::Spectral;
   RGBLights rgb_lights = RGBLights::Actual;  // RGB path only
   bool keep_spectrum = false;  // spectral path: also return S̄(λ) per pixel
   int threads = 0;             // 0: std::thread::hardware_concurrency()
   double delta_E00_tolerance = 1e-3;  // exact path: against the 1 nm spectral path
+  // Spectral path only:
+  SpectralSampling sampling = SpectralSampling::Grid;
+  std::shared_ptr<const SpectralGrid> grid{};  // Grid: this rule instead of scene.wavelengths
+  int hero_samples = 4;                      // HeroWavelength: M
+  std::uint64_t seed = 1;                    // HeroWavelength: per-pixel streams derive from it
+  int basis_components = 8;                  // LinearBasis: m
 };
 
 struct Render {

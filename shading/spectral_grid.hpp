@@ -12,6 +12,8 @@
 // normalised colours C̄ of the paper's eq. (4) are these values directly.
 
 #include <Eigen/Core>
+#include <string>
+#include <vector>
 
 #include "spectral/spectral_distribution.hpp"
 #include "spectral/spectral_shape.hpp"
@@ -24,10 +26,20 @@ using Spectrum = Eigen::Array<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxBa
 
 class SpectralGrid {
  public:
-  // Throws InvalidArgument for an invalid shape or more than kMaxBands wavelengths.
+  // Uniform sampling with the r̄ḡb̄ table × Δλ (point sampling, the brute force). Throws
+  // InvalidArgument for an invalid shape or more than kMaxBands wavelengths.
   explicit SpectralGrid(const SpectralShape& shape = {380.0, 780.0, 5.0});
 
+  // Any point rule: RGB = to_CIE_RGB · S(λ_i) (Gaussian quadrature, ASTM E2022 weights, ...);
+  // the weights are rescaled so that E = 1 has Y = 1. `name` describes the rule in messages.
+  // Throws InvalidArgument for no or more than kMaxBands wavelengths, non-increasing or
+  // non-finite wavelengths, a weight matrix of another width, or weights giving E no luminance.
+  SpectralGrid(std::vector<double> wavelengths_nm, Eigen::Matrix<double, 3, Eigen::Dynamic> to_CIE_RGB, std::string name);
+
+  // The uniform shape, or for a point rule the shape spanning its wavelengths (interval: their
+  // mean spacing); name() describes the grid either way.
   const SpectralShape& shape() const { return shape_; }
+  const std::string& name() const { return name_; }
   int size() const { return static_cast<int>(wavelengths_nm_.size()); }
   const std::vector<double>& wavelengths_nm() const { return wavelengths_nm_; }
 
@@ -41,7 +53,10 @@ class SpectralGrid {
   const Eigen::Matrix<double, 3, Eigen::Dynamic>& to_CIE_RGB() const { return to_CIE_RGB_; }
 
  private:
+  void normalise();
+
   SpectralShape shape_;
+  std::string name_;
   std::vector<double> wavelengths_nm_;
   Eigen::Matrix<double, 3, Eigen::Dynamic> to_CIE_RGB_;
   Eigen::RowVectorXd luminance_row_;
