@@ -2,4 +2,4 @@
 find_package(benchmark CONFIG REQUIRED)
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 add_executable(specshade_bench ${BENCH_SOURCES})
-target_link_libraries(specshade_bench PRIVATE specshade::spectral benchmark::benchmark_main specshade_warnings)
+target_link_libraries(specshade_bench PRIVATE specshade::spectral specshade::shading benchmark::benchmark_main specshade_warnings)
