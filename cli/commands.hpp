@@ -19,6 +19,7 @@ Command add_figures_command(CLI::App& app);
 Command add_render_command(CLI::App& app);
 Command add_compare_command(CLI::App& app);
 Command add_atlas_command(CLI::App& app);
+Command add_bench_command(CLI::App& app);
 
 // Runs the program on argv; returns the exit status (0 success, 1 error in the input or
 // computation, 2 bad command line). Errors go to err as "specshade: ...".

@@ -220,6 +220,8 @@ std::string to_string(MethodFamily family) {
     case MethodFamily::GaussianQuadrature: return "Gaussian quadrature";
     case MethodFamily::HeroWavelength: return "hero wavelength";
     case MethodFamily::LinearBasis: return "linear basis";
+    case MethodFamily::RGBShortcut: return "RGB shortcut";
+    case MethodFamily::ExactPath: return "exact path";
   }
   return "?";
 }
@@ -234,6 +236,8 @@ std::string method_name(const IntegrationMethod& method) {
     case MethodFamily::HeroWavelength:
       return std::string(method.hero_pdf == HeroPdf::Visible ? "hero visible x" : "hero uniform x") + p;
     case MethodFamily::LinearBasis: return "Peercy m=" + p;
+    case MethodFamily::RGBShortcut: return "RGB shortcut";
+    case MethodFamily::ExactPath: return "exact path";
   }
   return "?";
 }
@@ -275,9 +279,11 @@ std::unique_ptr<PreparedMethod> prepare_method(const IntegrationMethod& method, 
       return std::make_unique<HeroMethod>(cmfs, method.hero_pdf, method.parameter, scale, reflectances, light, settings);
     case MethodFamily::LinearBasis:
       return std::make_unique<LinearBasisMethod>(cmfs, method.parameter, scale, reflectances, light, settings);
-    case MethodFamily::ASTME308: break;
+    case MethodFamily::ASTME308:
+    case MethodFamily::RGBShortcut:
+    case MethodFamily::ExactPath: break;
   }
-  throw InvalidArgument("prepare_method: unknown method family");
+  throw InvalidArgument("prepare_method: " + to_string(method.family) + " is a method for scenes, not for spectra");
 }
 
 ReferenceColours reference_colours(const SpectralDistribution& light, const MultiSpectralDistributions& reflectances,

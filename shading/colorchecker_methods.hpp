@@ -49,9 +49,11 @@
 
 namespace specshade {
 
-enum class MethodFamily { BruteForce, ASTME2022, ASTME308, GaussianQuadrature, HeroWavelength, LinearBasis };
+// RGBShortcut and ExactPath occur only for scenes (scene_methods.hpp).
+enum class MethodFamily { BruteForce, ASTME2022, ASTME308, GaussianQuadrature, HeroWavelength, LinearBasis, RGBShortcut, ExactPath };
 
-// "brute force", "ASTM E2022 (E)", "ASTM E308", "Gaussian quadrature", "hero wavelength", "linear basis".
+// "brute force", "ASTM E2022 (E)", "ASTM E308", "Gaussian quadrature", "hero wavelength", "linear basis",
+// "RGB shortcut", "exact path".
 std::string to_string(MethodFamily family);
 
 struct IntegrationMethod {
@@ -108,7 +110,7 @@ struct MethodRow {
   MethodFamily family = MethodFamily::BruteForce;
   std::size_t parameter = 0;
   std::size_t wavelengths = 0;   // per spectrum (coefficients for Peercy)
-  double ns_per_spectrum = 0.0;  // median per-spectrum time (NaN when not timed)
+  double ns_per_spectrum = 0.0;  // median time per output colour (a patch; for scenes a pixel); NaN when not timed
   double setup_ns = 0.0;         // median time of prepare_method (the whole set)
   double delta_E00_mean = 0.0;   // against the 1 nm reference, over the reflectances
   double delta_E00_p95 = 0.0;    // numpy's linear percentile (error_statistics.hpp)

@@ -74,7 +74,7 @@ struct ExactPath {
       case FresnelModel::Schlick:
         return o.rgb.object_light[e] + (o.rgb.light[e] - o.rgb.object_light[e]) * std::pow(1.0 - cos_theta, 5);
       case FresnelModel::ExactConductor:
-      case FresnelModel::CookTorranceFromR: return o.fresnel[e](cos_theta);
+      case FresnelModel::CookTorranceFromR: return o.fresnel(cos_theta, o.fresnel_output[e]);
     }
     return o.rgb.object_light[e];
   }

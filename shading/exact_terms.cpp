@@ -13,11 +13,9 @@ double fresnel_table_tolerance(double delta_E00_tolerance) {
   return delta_E00_tolerance / 100.0;
 }
 
-Spectrum fresnel_times_light(const PreparedObject& o, std::size_t light, double cos_theta, FresnelModel model) {
-  const Spectrum& I = o.spectral.light[light];
-  if (model == FresnelModel::NormalIncidence) return o.spectral.object_light[light];
-  Spectrum F(I.size());
-  for (Eigen::Index i = 0; i < I.size(); ++i) {
+Spectrum fresnel_spectrum(const PreparedObject& o, double cos_theta, FresnelModel model) {
+  Spectrum F(o.reflectance.size());
+  for (Eigen::Index i = 0; i < F.size(); ++i) {
     const double R0 = o.reflectance(i);
     switch (model) {
       case FresnelModel::ExactConductor: F(i) = fresnel(model, cos_theta, o.n(i), o.k(i)); break;
@@ -28,7 +26,12 @@ Spectrum fresnel_times_light(const PreparedObject& o, std::size_t light, double 
       case FresnelModel::NormalIncidence: F(i) = R0; break;
     }
   }
-  return F * I;
+  return F;
+}
+
+Spectrum fresnel_times_light(const PreparedObject& o, std::size_t light, double cos_theta, FresnelModel model) {
+  if (model == FresnelModel::NormalIncidence) return o.spectral.object_light[light];
+  return fresnel_spectrum(o, cos_theta, model) * o.spectral.light[light];
 }
 
 ExactTerms::ExactTerms(const Scene& scene, const PreparedScene& p, const RenderPlan& plan, double delta_E00_tolerance) {
@@ -60,15 +63,27 @@ ExactTerms::ExactTerms(const Scene& scene, const PreparedScene& p, const RenderP
       }
       const Model& model = scene.objects[i].model;
       const FresnelModel f = model.metal.fresnel;
-      if (is_metal(model.kind) && (f == FresnelModel::ExactConductor || f == FresnelModel::CookTorranceFromR)) {
-        x.fresnel.resize(p.lights.size());
-        for (std::size_t e : op.active_lights) {
-          x.fresnel[e] = FresnelIntegralTable::build(
-              [&](double c) { return RGB(p.grid.integrate(fresnel_times_light(o, e, c, f) * T)); }, table_tolerance);
-          ++tables_;
-          evaluations_ += static_cast<std::size_t>(x.fresnel[e].evaluations());
-          largest_table_ = std::max(largest_table_, x.fresnel[e].intervals());
+      x.fresnel_output.assign(p.lights.size(), -1);
+      if (is_metal(model.kind) && (f == FresnelModel::ExactConductor || f == FresnelModel::CookTorranceFromR) &&
+          !op.active_lights.empty()) {
+        // The weights of every active light, W_e = r̄ḡb̄ · I_e T, as rows: one product per node.
+        const auto K = static_cast<Eigen::Index>(op.active_lights.size());
+        Eigen::MatrixXd weights(3 * K, p.grid.size());
+        for (Eigen::Index k = 0; k < K; ++k) {
+          const std::size_t e = op.active_lights[static_cast<std::size_t>(k)];
+          x.fresnel_output[e] = k;
+          const Eigen::RowVectorXd IT = (o.spectral.light[e] * T).matrix().transpose();
+          weights.middleRows(3 * k, 3) = p.grid.to_CIE_RGB().array().rowwise() * IT.array();
         }
+        x.fresnel = FresnelIntegralTable::build(
+            [&](double c) {
+              const Eigen::VectorXd G = weights * fresnel_spectrum(o, c, f).matrix();
+              return FresnelIntegralTable::Values(Eigen::Map<const Eigen::MatrixXd>(G.data(), 3, K));
+            },
+            table_tolerance);
+        ++tables_;
+        evaluations_ += static_cast<std::size_t>(x.fresnel.evaluations());
+        largest_table_ = std::max(largest_table_, x.fresnel.intervals());
       }
       t.objects[i] = std::move(x);
     }

@@ -28,7 +28,8 @@ double fresnel_table_tolerance(double delta_E00_tolerance);
 
 struct ExactObjectTerms {
   ObjectTerms<RGB> rgb;                       // ∫ c̄ · product · T_mask
-  std::vector<FresnelIntegralTable> fresnel;  // per light (tabulated Fresnel models), else empty
+  FresnelIntegralTable fresnel;               // tabulated Fresnel models: one output per active light
+  std::vector<Eigen::Index> fresnel_output;   // per light: its output in the table, or -1
 };
 
 struct ExactMaskTerms {
@@ -44,7 +45,7 @@ class ExactTerms {
   ExactTerms(const Scene& scene, const PreparedScene& p, const RenderPlan& plan, double delta_E00_tolerance);
 
   const ExactMaskTerms& mask_terms(FilterMask mask) const;  // throws Error for a mask not planned
-  std::size_t table_count() const { return tables_; }
+  std::size_t table_count() const { return tables_; }  // one per metal and filter set
   std::size_t table_evaluations() const { return evaluations_; }
   int largest_table() const { return largest_table_; }  // intervals of the largest table
 
@@ -54,8 +55,11 @@ class ExactTerms {
   int largest_table_ = 0;
 };
 
-// The Fresnel-weighted light F(λ, θ) I_e(λ) of a metal on the grid (the
-// spectral path's term, and what the tables integrate).
+// F(λ, θ) of a metal on the grid for a Fresnel model (R0 = the object's reflectance).
+Spectrum fresnel_spectrum(const PreparedObject& o, double cos_theta, FresnelModel model);
+
+// The Fresnel-weighted light F(λ, θ) I_e(λ) of a metal on the grid (the spectral path's
+// term, and what the tables integrate).
 Spectrum fresnel_times_light(const PreparedObject& o, std::size_t light, double cos_theta, FresnelModel model);
 
 }  // namespace specshade

@@ -18,8 +18,18 @@ LinearBasisScene project_scene(const PreparedScene& full, int components) {
     }
   }
   const Eigen::Index bands = full.grid.size();
-  Eigen::MatrixXd A(bands, static_cast<Eigen::Index>(products.size()));
-  for (std::size_t j = 0; j < products.size(); ++j) A.col(static_cast<Eigen::Index>(j)) = products[j]->matrix();
+  // What a filter lets through is a product too: each filter's T(λ) times every product.
+  std::vector<const Spectrum*> filters;
+  for (const PreparedObject& o : full.objects)
+    if (o.object->model.kind == ModelKind::Translucent && o.object->model.translucency.filter)
+      filters.push_back(&o.transmission_spectral);
+  const auto columns = static_cast<Eigen::Index>(products.size() * (1 + filters.size()));
+  Eigen::MatrixXd A(bands, columns);
+  Eigen::Index column = 0;
+  for (const Spectrum* product : products) {
+    A.col(column++) = product->matrix();
+    for (const Spectrum* T : filters) A.col(column++) = (*product * *T).matrix();
+  }
   const Eigen::BDCSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeThinU);
   const Eigen::VectorXd sigma = svd.singularValues();
   Eigen::Index rank = 0;

@@ -3,7 +3,8 @@
 // spectral rendering", SIGGRAPH '93): every spectrum the models combine is m coefficients on
 // an orthonormal basis B (bands × m) of the scene's own products at 1 nm — the first m left
 // singular vectors of the matrix whose columns are the products C I_e, I_e, C I_a, the
-// background and E (Peercy's characteristic vectors of the scene's spectra). Then
+// background and E, each also times every filter's T (Peercy's characteristic vectors of the
+// scene's spectra). Then
 //   a spectrum s ≈ B σ,  σ = Bᵀ s;   a transmission T acts as the m × m matrix Bᵀ diag(T) B;
 //   the colour is (W B) σ, W the r̄ḡb̄ weights of the grid.
 // A metal's F(λ, θ) I_e(λ) varies per pixel: it is projected at run time (cost ∝ bands).

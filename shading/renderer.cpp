@@ -9,7 +9,7 @@
 #include "shading/approximations.hpp"
 #include "shading/evaluation_paths.hpp"
 #include "shading/exact_terms.hpp"
-#include "shading/hero_wavelength_sampler.hpp"
+#include "shading/hero_band_sampler.hpp"
 #include "shading/linear_basis_scene.hpp"
 #include "shading/prepared_scene.hpp"
 #include "shading/ray_hits.hpp"
@@ -117,7 +117,7 @@ Render render(const Scene& scene, const RenderOptions& options) {
 
   auto render_rows = [&](int first_row, int step) {
     std::vector<Hit> hits;
-    std::optional<HeroWavelengthSampler> hero;
+    std::optional<HeroBandSampler> hero;
     if (sampling == SpectralSampling::HeroWavelength) hero.emplace(p);
     for (int y = first_row; y < scene.height; y += step) {
       for (int x = 0; x < scene.width; ++x) {
@@ -138,8 +138,8 @@ Render render(const Scene& scene, const RenderOptions& options) {
         } else if (hero) {
           const std::uint64_t pixel_index = static_cast<std::uint64_t>(y) * static_cast<std::uint64_t>(scene.width) +
                                             static_cast<std::uint64_t>(x);
-          std::uint64_t state = options.seed ^ (pixel_index * 0x9e3779b97f4a7c15ULL);
-          rgb = hero->pixel(plan, hits, options.hero_samples, splitmix64(state));
+          Pcg32 rng(options.seed, pixel_index);  // one stream per pixel: independent of the threads
+          rgb = hero->pixel(plan, hits, options.hero_samples, rng);
         } else if (basis) {
           Spectrum sigma = shade(LinearBasisPath{*basis}, p, plan, hits, 0);
           make_finite(sigma);

@@ -77,7 +77,7 @@ struct RenderOptions {
   SpectralSampling sampling = SpectralSampling::Grid;
   std::shared_ptr<const SpectralGrid> grid{};  // Grid: this rule instead of scene.wavelengths
   int hero_samples = 4;                      // HeroWavelength: M
-  std::uint64_t seed = 1;                    // HeroWavelength: per-pixel streams derive from it
+  std::uint64_t seed = 1;                    // HeroWavelength: PCG32 seed, one stream per pixel
   int basis_components = 8;                  // LinearBasis: m
 };
 

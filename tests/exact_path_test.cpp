@@ -106,7 +106,7 @@ TEST(FresnelIntegralTable, InterpolationErrorAtRandomAngles) {
   auto G = [&](double c) {
     Spectrum F(n.size());
     for (Eigen::Index i = 0; i < n.size(); ++i) F(i) = fresnel_conductor(c, n(i), k(i));
-    return RGB(grid.integrate(F * I));
+    return FresnelIntegralTable::Values(grid.integrate(F * I).matrix());
   };
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -116,7 +116,7 @@ TEST(FresnelIntegralTable, InterpolationErrorAtRandomAngles) {
     double worst = 0;
     for (int i = 0; i < 2000; ++i) {
       const double c = u(rng);
-      const RGB g = G(c);
+      const RGB g = G(c).array();
       worst = std::max(worst, (table(c) - g).abs().maxCoeff() / CIE_RGB_luminance(g));
     }
     EXPECT_LE(worst, 4 * tolerance) << tolerance;
@@ -126,8 +126,8 @@ TEST(FresnelIntegralTable, InterpolationErrorAtRandomAngles) {
   }
   // Nodes include both ends: normal and grazing incidence are reproduced exactly.
   const FresnelIntegralTable table = FresnelIntegralTable::build(G, 1e-3);
-  EXPECT_TRUE(((table(1.0) - G(1.0)).abs() <= 1e-15 * G(1.0).abs().maxCoeff()).all());
-  EXPECT_TRUE(((table(0.0) - G(0.0)).abs() <= 1e-15 * G(0.0).abs().maxCoeff()).all());
+  EXPECT_TRUE(((table(1.0) - G(1.0).array()).abs() <= 1e-15 * G(1.0).array().abs().maxCoeff()).all());
+  EXPECT_TRUE(((table(0.0) - G(0.0).array()).abs() <= 1e-15 * G(0.0).array().abs().maxCoeff()).all());
   EXPECT_TRUE(table(std::nan("")).allFinite());
   EXPECT_THROW(FresnelIntegralTable::build(G, 0.0), InvalidArgument);
 }

@@ -6,7 +6,10 @@
 // sample with probability 4/N, so
 //   RGB ≈ (1/M) Σ_samples (N/4) Σ_q w(λ_q) S(λ_q)
 // is unbiased for the 1 nm sum Σ_λ w(λ) S(λ) (w the r̄ḡb̄ weights of the grid). The models
-// run on the four sampled values, gathered from the scene prepared at 1 nm.
+// run on the four sampled values, gathered from the scene prepared at 1 nm. (The continuous
+// sampler with pbrt-v4's visible pdf, for spectra looked up at any wavelength, is
+// spectral/hero_wavelength.hpp; on a scene the bands keep the estimate unbiased for exactly
+// the 1 nm reference.)
 
 #include <array>
 #include <cstdint>
@@ -15,17 +18,18 @@
 #include "shading/prepared_scene.hpp"
 #include "shading/ray_hits.hpp"
 #include "shading/render_plan.hpp"
+#include "spectral/pcg32.hpp"
 
 namespace specshade {
 
-class HeroWavelengthSampler {
+class HeroBandSampler {
  public:
   // full: the scene prepared on a uniform grid (1 nm for the reference estimate), at least 4
   // bands. Keeps a reference to it. Throws InvalidArgument for fewer bands.
-  explicit HeroWavelengthSampler(const PreparedScene& full);
+  explicit HeroBandSampler(const PreparedScene& full);
 
-  // The estimate at one pixel from `samples` samples of the stream `stream` (deterministic).
-  RGB pixel(const RenderPlan& plan, const std::vector<Hit>& hits, int samples, std::uint64_t stream);
+  // The estimate at one pixel from `samples` samples drawn from rng.
+  RGB pixel(const RenderPlan& plan, const std::vector<Hit>& hits, int samples, Pcg32& rng);
 
   // The four bands of a sample with hero band `hero` on `bands` bands.
   static std::array<int, 4> bands_of(int hero, int bands);
@@ -36,8 +40,5 @@ class HeroWavelengthSampler {
   const PreparedScene& full_;
   PreparedScene sample_;  // the scene on the four sampled wavelengths
 };
-
-// splitmix64 (Steele, Lea & Flood 2014): the per-pixel stream seeds and the hero draws.
-std::uint64_t splitmix64(std::uint64_t& state);
 
 }  // namespace specshade

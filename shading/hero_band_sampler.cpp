@@ -1,4 +1,6 @@
-#include "shading/hero_wavelength_sampler.hpp"
+#include "shading/hero_band_sampler.hpp"
+
+#include <algorithm>
 
 #include "shading/evaluation_paths.hpp"
 #include "shading/shade.hpp"
@@ -6,25 +8,18 @@
 
 namespace specshade {
 
-std::uint64_t splitmix64(std::uint64_t& state) {
-  std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
-HeroWavelengthSampler::HeroWavelengthSampler(const PreparedScene& full) : full_(full), sample_(full) {
+HeroBandSampler::HeroBandSampler(const PreparedScene& full) : full_(full), sample_(full) {
   if (full.grid.size() < 4) throw InvalidArgument("hero-wavelength sampling needs at least 4 bands on the " + full.grid.name());
   gather({0, 1, 2, 3});  // sizes the spectra once
 }
 
-std::array<int, 4> HeroWavelengthSampler::bands_of(int hero, int bands) {
+std::array<int, 4> HeroBandSampler::bands_of(int hero, int bands) {
   std::array<int, 4> out{};
   for (int q = 0; q < 4; ++q) out[static_cast<std::size_t>(q)] = (hero + q * bands / 4) % bands;
   return out;
 }
 
-void HeroWavelengthSampler::gather(const std::array<int, 4>& bands) {
+void HeroBandSampler::gather(const std::array<int, 4>& bands) {
   auto take = [&bands](const Spectrum& from, Spectrum& to) {
     if (from.size() == 0) return;  // absent (no n, k)
     to.resize(4);
@@ -49,12 +44,12 @@ void HeroWavelengthSampler::gather(const std::array<int, 4>& bands) {
   }
 }
 
-RGB HeroWavelengthSampler::pixel(const RenderPlan& plan, const std::vector<Hit>& hits, int samples, std::uint64_t stream) {
+RGB HeroBandSampler::pixel(const RenderPlan& plan, const std::vector<Hit>& hits, int samples, Pcg32& rng) {
   const int N = full_.grid.size();
   const auto& w = full_.grid.to_CIE_RGB();
   RGB sum = RGB::Zero();
   for (int j = 0; j < samples; ++j) {
-    const int hero = static_cast<int>(splitmix64(stream) % static_cast<std::uint64_t>(N));
+    const int hero = std::min(N - 1, static_cast<int>(rng.uniform() * N));
     const std::array<int, 4> bands = bands_of(hero, N);
     gather(bands);
     Spectrum S = shade(SpectralPath{sample_}, sample_, plan, hits, 0);

@@ -1,0 +1,285 @@
+// `specshade bench [--scene SCENE]... [--json OUT.json] [--report DIR] [--tolerance DE00]...`:
+// run time against error (issue 5). Sections, each timed in this process:
+//   batch        tristimulus conversion of 20,000 spectra (81 and 471 bands) against the plain
+//                Eigen matrix product over the same data;
+//   colorchecker every integration method on the 24 ColorChecker patches under D65, A, F2, F11;
+//   figures      the exact path against the RGB shortcut on every paper figure;
+//   scenes       every path and sampling method on each --scene;
+// then, per tolerance, the fastest method whose max ΔE00 meets it.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "cli/commands.hpp"
+#include "shading/atomic_write.hpp"
+#include "shading/colorchecker_methods.hpp"
+#include "shading/html_report.hpp"
+#include "shading/paper_figures.hpp"
+#include "shading/scene_json.hpp"
+#include "shading/scene_methods.hpp"
+#include "shading/svg_plot.hpp"
+#include "spectral/errors.hpp"
+#include "spectral/illuminants.hpp"
+#include "spectral/tristimulus.hpp"
+
+namespace specshade::cli {
+
+namespace {
+
+struct BenchOptions {
+  std::vector<std::string> scenes;
+  std::string json;
+  std::string report;
+  std::vector<double> tolerances{1e-3, 1e-2, 0.1, 0.5, 1.0, 2.0};
+  std::vector<std::string> sections{"batch", "colorchecker", "figures", "scenes"};
+  int width = 160, height = 100, figure_tile = 64;
+  std::size_t repeats = 5;
+  int threads = 0;
+};
+
+// Batch conversion against the plain product in the same run.
+struct BatchRow {
+  std::string method;
+  int bands = 0;
+  std::size_t spectra = 0;
+  double seconds = 0, plain_seconds = 0;
+  double spectra_per_second() const { return static_cast<double>(spectra) / seconds; }
+  double ratio() const { return seconds / plain_seconds; }
+};
+
+template <class F>
+double median_seconds(int runs, const F& f) {
+  std::vector<double> s;
+  for (int i = 0; i < runs; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    s.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::nth_element(s.begin(), s.begin() + runs / 2, s.end());
+  return s[static_cast<std::size_t>(runs / 2)];
+}
+
+std::vector<BatchRow> run_batch() {
+  constexpr Eigen::Index kSpectra = 20000;  // as in the colour-science measurement of issue 5
+  std::vector<BatchRow> rows;
+  const auto d65 = illuminant("D65");
+  for (int bands : {81, 471}) {
+    const SpectralShape shape = bands == 81 ? SpectralShape{380, 780, 5} : SpectralShape{360, 830, 1};
+    std::mt19937_64 rng(42);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    Eigen::MatrixXd r(bands, kSpectra);
+    for (Eigen::Index j = 0; j < r.cols(); ++j)
+      for (Eigen::Index i = 0; i < r.rows(); ++i) r(i, j) = u(rng);
+    for (TristimulusMethod method : {TristimulusMethod::Integration, TristimulusMethod::ASTME308}) {
+      const TristimulusWeights w = tristimulus_weights(Observer::CIE1931_2deg, &d65, method, shape);
+      Eigen::Matrix3Xd plain(3, kSpectra), xyz;
+      // Interleaved so that both see the same machine state.
+      std::vector<double> ours, theirs;
+      for (int i = 0; i < 15; ++i) {
+        ours.push_back(median_seconds(1, [&] { xyz = XYZ_from_sampled(r, w); }));
+        theirs.push_back(median_seconds(1, [&] { plain.noalias() = w.matrix * r; }));
+      }
+      std::nth_element(ours.begin(), ours.begin() + 7, ours.end());
+      std::nth_element(theirs.begin(), theirs.begin() + 7, theirs.end());
+      if (!xyz.isApprox(plain, 1e-12)) throw Error("bench: the batch conversion and the plain product disagree");
+      rows.push_back({to_string(method), bands, static_cast<std::size_t>(kSpectra), ours[7], theirs[7]});
+    }
+  }
+  return rows;
+}
+
+std::string number(double v) { return fmt::format("{:.3g}", v); }
+
+std::vector<std::string> method_cells(const MethodRow& r) {
+  return {r.name, number(r.ns_per_spectrum), number(r.setup_ns * 1e-3), number(r.delta_E00_mean), number(r.delta_E00_p95),
+          number(r.delta_E00_max)};
+}
+
+nlohmann::json method_json(const MethodRow& r) {
+  return {{"method", r.name},        {"family", to_string(r.family)},   {"parameter", r.parameter},
+          {"ns_per_item", r.ns_per_spectrum}, {"setup_ns", r.setup_ns}, {"dE00_mean", r.delta_E00_mean},
+          {"dE00_p95", r.delta_E00_p95}, {"dE00_max", r.delta_E00_max}};
+}
+
+// Time against max ΔE00 on log axes, the Pareto front drawn.
+std::string pareto_plot(const std::vector<MethodRow>& rows, const std::string& title, const std::string& x_label) {
+  std::vector<SvgPoint> points;
+  for (const MethodRow& r : rows)
+    if (std::isfinite(r.ns_per_spectrum) && r.ns_per_spectrum > 0)
+      points.push_back({r.ns_per_spectrum, std::max(r.delta_E00_max, 1e-7), r.name, ""});
+  SvgAxes axes;
+  axes.title = title;
+  axes.x_label = x_label;
+  axes.y_label = "max ΔE00 vs 1 nm (floored at 1e-7)";
+  axes.log_x = true;
+  axes.log_y = true;
+  axes.width = 760;
+  axes.height = 460;
+  return svg_scatter_plot(points, axes, true);
+}
+
+struct Table {
+  std::string title;
+  std::string unit;  // "ns/spectrum" or "ns/pixel"
+  std::vector<MethodRow> rows;
+};
+
+void print_table(std::ostream& out, const Table& t) {
+  out << "\n## " << t.title << "\n";
+  out << fmt::format("{:<28} {:>12} {:>12} {:>10} {:>10} {:>10}\n", "method", t.unit, "setup us", "dE00 mean", "p95", "max");
+  for (const MethodRow& r : t.rows)
+    out << fmt::format("{:<28} {:>12.4g} {:>12.4g} {:>10.3g} {:>10.3g} {:>10.3g}\n", r.name, r.ns_per_spectrum,
+                       r.setup_ns * 1e-3, r.delta_E00_mean, r.delta_E00_p95, r.delta_E00_max);
+}
+
+// The fastest row per tolerance; the check that no faster row meets it is by construction
+// (fastest_within_tolerance), repeated here so the printed claim is verified.
+std::vector<std::pair<double, std::optional<MethodRow>>> picks(const std::vector<MethodRow>& rows,
+                                                               const std::vector<double>& tolerances) {
+  std::vector<std::pair<double, std::optional<MethodRow>>> out;
+  for (double tol : tolerances) {
+    const auto best = fastest_within_tolerance(rows, tol);
+    if (best)
+      for (const MethodRow& r : rows)
+        if (r.delta_E00_max <= tol && r.ns_per_spectrum < best->ns_per_spectrum)
+          throw Error("bench: " + r.name + " meets the tolerance faster than the pick");
+    out.emplace_back(tol, best);
+  }
+  return out;
+}
+
+}  // namespace
+
+Command add_bench_command(CLI::App& app) {
+  auto o = std::make_shared<BenchOptions>();
+  auto* sub = app.add_subcommand("bench", "Run time against error of every evaluation path and integration method");
+  sub->add_option("--scene", o->scenes, "Scene file to benchmark (repeatable)");
+  sub->add_option("--json", o->json, "Write every table as JSON");
+  sub->add_option("--report", o->report, "Directory for an HTML report with the Pareto plots (created if missing)");
+  sub->add_option("--tolerance", o->tolerances, "ΔE00 tolerances (on the max) to pick the fastest method for")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--sections", o->sections, "Which to run: batch, colorchecker, figures, scenes")
+      ->check(CLI::IsMember({"batch", "colorchecker", "figures", "scenes"}))
+      ->delimiter(',');
+  sub->add_option("--width", o->width, "Scene renders: width in pixels")->check(CLI::Range(8, 4096))->capture_default_str();
+  sub->add_option("--height", o->height, "Scene renders: height in pixels")->check(CLI::Range(8, 4096))->capture_default_str();
+  sub->add_option("--figure-tile", o->figure_tile, "Figures: tile size in pixels")->check(CLI::Range(8, 1024))->capture_default_str();
+  sub->add_option("--repeats", o->repeats, "Timed renders per method (the median is reported)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  sub->add_option("--threads", o->threads, "Render threads (0: all cores)")->check(CLI::Range(0, 256))->capture_default_str();
+  return {sub, [o](std::ostream& out, std::ostream& err) {
+            auto has = [&](const char* s) { return std::find(o->sections.begin(), o->sections.end(), s) != o->sections.end(); };
+            if (!o->report.empty()) {
+              std::error_code ec;
+              std::filesystem::create_directories(o->report, ec);
+              if (!std::filesystem::is_directory(o->report))
+                throw Error(o->report + ": cannot create the report directory: " + ec.message());
+            }
+            std::vector<Scene> scenes;  // read first: a bad file fails before anything is timed
+            for (const std::string& path : o->scenes) scenes.push_back(read_scene_file(path));
+            SceneMethodSettings settings;
+            settings.width = o->width;
+            settings.height = o->height;
+            settings.timing_runs = o->repeats;
+            settings.threads = o->threads;
+
+            nlohmann::json j;
+            HtmlReport report("specshade bench: run time against error");
+            report.add_paragraph("Every method's time (median of repeated runs in this process) against its ΔE00 to the "
+                                 "1 nm brute force. Points on the drawn front are Pareto-optimal: no other method is "
+                                 "both faster and more accurate.");
+            if (has("batch")) {
+              err << "specshade bench: batch conversion\n";
+              const auto rows = run_batch();
+              out << "\n## Batch tristimulus conversion, 20000 spectra (median of 15, same run as the plain product)\n";
+              out << fmt::format("{:<14} {:>6} {:>14} {:>14} {:>10}\n", "method", "bands", "spectra/s", "plain /s", "time ratio");
+              std::vector<std::vector<std::string>> cells;
+              for (const BatchRow& r : rows) {
+                out << fmt::format("{:<14} {:>6} {:>14.4g} {:>14.4g} {:>10.3f}\n", r.method, r.bands, r.spectra_per_second(),
+                                   static_cast<double>(r.spectra) / r.plain_seconds, r.ratio());
+                j["batch"].push_back({{"method", r.method}, {"bands", r.bands}, {"spectra", r.spectra}, {"seconds", r.seconds},
+                                      {"plain_product_seconds", r.plain_seconds}, {"ratio_to_plain_product", r.ratio()}});
+                cells.push_back({r.method, std::to_string(r.bands), number(r.spectra_per_second()), number(r.ratio())});
+              }
+              report.add_heading("Batch tristimulus conversion (20,000 spectra)");
+              report.add_table({"method", "bands", "spectra/s", "time ÷ plain Eigen product"}, cells);
+            }
+            std::vector<Table> tables;
+            if (has("colorchecker"))
+              for (const char* light : {"D65", "A", "F2", "F11"}) {
+                err << "specshade bench: ColorChecker under " << light << "\n";
+                tables.push_back({std::string("ColorChecker (24 patches) under ") + light, "ns/spectrum",
+                                  evaluate_colorchecker_methods(illuminant(light))});
+              }
+            if (has("scenes"))
+              for (std::size_t s = 0; s < scenes.size(); ++s) {
+                err << "specshade bench: scene " << o->scenes[s] << "\n";
+                tables.push_back({"scene " + std::filesystem::path(o->scenes[s]).filename().string() +
+                                      fmt::format(" ({} x {})", settings.width, settings.height),
+                                  "ns/pixel", evaluate_scene_methods(scenes[s], settings)});
+              }
+            for (const Table& t : tables) {
+              print_table(out, t);
+              nlohmann::json rows = nlohmann::json::array();
+              for (const MethodRow& r : t.rows) rows.push_back(method_json(r));
+              nlohmann::json chosen = nlohmann::json::array();
+              out << "fastest meeting max ΔE00 <=";
+              for (const auto& [tol, best] : picks(t.rows, o->tolerances)) {
+                out << fmt::format(" {}: {};", tol, best ? best->name : "none");
+                chosen.push_back({{"tolerance", tol}, {"method", best ? nlohmann::json(best->name) : nlohmann::json()}});
+              }
+              out << "\n";
+              j["tables"].push_back({{"title", t.title}, {"unit", t.unit}, {"rows", rows}, {"picks", chosen}});
+              report.add_heading(t.title);
+              report.add_svg(pareto_plot(t.rows, t.title, t.unit + " (log)"));
+              std::vector<std::vector<std::string>> cells;
+              for (const MethodRow& r : t.rows) cells.push_back(method_cells(r));
+              report.add_table({"method", t.unit, "set-up µs", "ΔE00 mean", "p95", "max"}, cells);
+              std::vector<std::vector<std::string>> pick_cells;
+              for (const auto& [tol, best] : picks(t.rows, o->tolerances))
+                pick_cells.push_back({number(tol), best ? best->name : "none", best ? number(best->ns_per_spectrum) : "",
+                                      best ? number(best->delta_E00_max) : ""});
+              report.add_table({"max ΔE00 tolerance", "fastest method meeting it", t.unit, "its max ΔE00"}, pick_cells);
+            }
+            if (has("figures")) {
+              err << "specshade bench: paper figures\n";
+              out << "\n## Paper figures: exact path against the RGB shortcut (all tiles, " << o->figure_tile << " px)\n";
+              out << fmt::format("{:<8} {:>8} {:>12} {:>12} {:>12} {:>10} {:>12} {:>12}\n", "figure", "pixels", "rgb ns/px",
+                                 "exact ns/px", "1 nm ns/px", "exact/rgb", "exact dE max", "rgb dE max");
+              std::vector<std::vector<std::string>> cells;
+              for (const PaperFigure& f : paper_figures(o->figure_tile)) {
+                const FigurePathRow r = evaluate_figure_paths(f, settings);
+                out << fmt::format("{:<8} {:>8} {:>12.4g} {:>12.4g} {:>12.4g} {:>10.3f} {:>12.3g} {:>12.3g}\n", r.figure, r.pixels,
+                                   r.rgb_ns_per_pixel, r.exact_ns_per_pixel, r.brute_force_1nm_ns_per_pixel, r.exact_over_rgb,
+                                   r.exact_delta_E00_max, r.rgb_delta_E00_max);
+                j["figures"].push_back({{"figure", r.figure}, {"pixels", r.pixels}, {"rgb_ns_per_pixel", r.rgb_ns_per_pixel},
+                                        {"exact_ns_per_pixel", r.exact_ns_per_pixel},
+                                        {"brute_force_1nm_ns_per_pixel", r.brute_force_1nm_ns_per_pixel},
+                                        {"exact_over_rgb", r.exact_over_rgb}, {"exact_dE00_max", r.exact_delta_E00_max},
+                                        {"rgb_dE00_max", r.rgb_delta_E00_max}});
+                cells.push_back({r.figure, std::to_string(r.pixels), number(r.rgb_ns_per_pixel), number(r.exact_ns_per_pixel),
+                                 number(r.brute_force_1nm_ns_per_pixel), number(r.exact_over_rgb), number(r.exact_delta_E00_max)});
+              }
+              report.add_heading("Paper figures: exact path against the RGB shortcut");
+              report.add_table({"figure", "pixels", "RGB ns/px", "exact ns/px", "1 nm ns/px", "exact ÷ RGB", "exact max ΔE00"}, cells);
+            }
+            if (!o->json.empty()) {
+              write_file_atomically(o->json, j.dump(2) + "\n");
+              err << "specshade bench: wrote " << o->json << "\n";
+            }
+            if (!o->report.empty()) {
+              const std::string path = (std::filesystem::path(o->report) / "index.html").string();
+              report.write(path);
+              err << "specshade bench: wrote " << path << "\n";
+            }
+          }};
+}
+
+}  // namespace specshade::cli
