@@ -38,7 +38,7 @@ struct BenchOptions {
   std::string report;
   std::vector<double> tolerances{1e-3, 1e-2, 0.1, 0.5, 1.0, 2.0};
   std::vector<std::string> sections{"batch", "colorchecker", "figures", "scenes"};
-  int width = 160, height = 100, figure_tile = 64;
+  int width = 0, height = 0, figure_tile = 160;
   std::size_t repeats = 5;
   int threads = 0;
 };
@@ -167,8 +167,8 @@ Command add_bench_command(CLI::App& app) {
   sub->add_option("--sections", o->sections, "Which to run: batch, colorchecker, figures, scenes")
       ->check(CLI::IsMember({"batch", "colorchecker", "figures", "scenes"}))
       ->delimiter(',');
-  sub->add_option("--width", o->width, "Scene renders: width in pixels")->check(CLI::Range(8, 4096))->capture_default_str();
-  sub->add_option("--height", o->height, "Scene renders: height in pixels")->check(CLI::Range(8, 4096))->capture_default_str();
+  sub->add_option("--width", o->width, "Scene renders: width in pixels (default: the scene's)")->check(CLI::Range(8, 4096));
+  sub->add_option("--height", o->height, "Scene renders: height in pixels (default: the scene's)")->check(CLI::Range(8, 4096));
   sub->add_option("--figure-tile", o->figure_tile, "Figures: tile size in pixels")->check(CLI::Range(8, 1024))->capture_default_str();
   sub->add_option("--repeats", o->repeats, "Timed renders per method (the median is reported)")
       ->check(CLI::Range(1, 1000))
@@ -222,7 +222,8 @@ Command add_bench_command(CLI::App& app) {
               for (std::size_t s = 0; s < scenes.size(); ++s) {
                 err << "specshade bench: scene " << o->scenes[s] << "\n";
                 tables.push_back({"scene " + std::filesystem::path(o->scenes[s]).filename().string() +
-                                      fmt::format(" ({} x {})", settings.width, settings.height),
+                                      fmt::format(" ({} x {})", o->width > 0 ? o->width : scenes[s].width,
+                                                  o->height > 0 ? o->height : scenes[s].height),
                                   "ns/pixel", evaluate_scene_methods(scenes[s], settings)});
               }
             for (const Table& t : tables) {

@@ -1,5 +1,6 @@
 #include "shading/approximations.hpp"
 
+#include "shading/prepared_scene.hpp"
 #include "shading/spectral_grid.hpp"
 
 namespace specshade {
@@ -12,10 +13,6 @@ bool same_light(const SpectralGrid& grid, const SpectralDistribution& a, const S
   const double ya = grid.luminance(sa), yb = grid.luminance(sb);
   if (!(ya > 0) || !(yb > 0)) return false;
   return ((sa / ya - sb / yb).abs() <= 1e-12 * (sa / ya).abs().maxCoeff()).all();
-}
-
-bool is_metal(ModelKind kind) {
-  return kind == ModelKind::MetalMicrofacet || kind == ModelKind::MetalHalfVector || kind == ModelKind::MetalMirror;
 }
 
 }  // namespace
@@ -48,8 +45,8 @@ std::vector<Approximation> scene_approximations(const Scene& scene, RGBLights rg
         object.model.metal.fresnel != FresnelModel::Schlick)
       out.push_back({"fresnel", "object '" + object.name + "': F(λ, θ) ≈ F(λ, 0) on the RGB path, " +
                                     to_string(object.model.metal.fresnel) + " on the spectral path"});
-    if (is_metal(object.model.kind) && object.model.metal.fresnel == FresnelModel::Schlick)
-      out.push_back({"fresnel", "object '" + object.name + "': Schlick's form on RGB colours instead of per wavelength"});
+    // Schlick's F = R + (1 − R)(1 − cos θ)⁵ is linear in R, so on C_0 and C_s it is the integral
+    // of the spectral Schlick term: not an approximation of the RGB path.
     if (object.model.kind == ModelKind::Translucent && object.model.translucency.filter)
       out.push_back({"filter", "object '" + object.name +
                                    "': the light behind is filtered channel by channel in RGB, by T(λ) spectrally"});

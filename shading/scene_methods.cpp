@@ -119,8 +119,8 @@ std::vector<SceneMethod> scene_methods(const Scene& scene, const SceneMethodSett
 }
 
 Scene resized(Scene scene, int width, int height) {
-  scene.width = width;
-  scene.height = height;
+  if (width > 0) scene.width = width;
+  if (height > 0) scene.height = height;
   return scene;
 }
 

@@ -23,8 +23,8 @@
 namespace specshade {
 
 struct SceneMethodSettings {
-  int width = 160;   // the scene is rendered at this size (its camera kept)
-  int height = 100;
+  int width = 0;   // the scene is rendered at this size (its camera kept); 0: its own
+  int height = 0;
   std::size_t timing_runs = 5;  // median of this many renders per method (>= 1)
   double exact_tolerance = 1e-3;
   std::uint64_t hero_seed = 2014;

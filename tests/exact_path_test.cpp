@@ -132,5 +132,56 @@ TEST(FresnelIntegralTable, InterpolationErrorAtRandomAngles) {
   EXPECT_THROW(FresnelIntegralTable::build(G, 0.0), InvalidArgument);
 }
 
+// Schlick's form is linear in R0, so the RGB path's Schlick on C_0 and C_s is the integral of
+// the spectral Schlick term: `--path auto` may take the RGB path for such a scene.
+TEST(ExactPath, SchlickOnTheRGBPathIsExactAndAutoTakesIt) {
+  Scene scene = paper_scene("paper_metals_under_D65_and_A.json", 160, 100);
+  for (auto& o : scene.objects) o.model.metal.fresnel = FresnelModel::Schlick;
+  const Render spectral = render(scene, {EvaluationPath::Spectral});
+  const Render rgb = render(scene, {EvaluationPath::RGBShortcut});
+  EXPECT_LT(delta_E00(spectral, rgb).max, 1e-4);
+  EXPECT_EQ(automatic_path(scene), EvaluationPath::RGBShortcut);
+  for (auto& o : scene.objects) o.model.metal.fresnel = FresnelModel::ExactConductor;
+  EXPECT_EQ(automatic_path(scene), EvaluationPath::Exact);
+  EXPECT_EQ(automatic_path(paper_scene("paper_colours_under_A.json")), EvaluationPath::RGBShortcut);
+  EXPECT_EQ(automatic_path(paper_scene("paper_translucency_under_F11.json")), EvaluationPath::Exact);
+}
+
+// The other samplings of the spectral path: hero wavelengths are unbiased for the 1 nm sum
+// (the mean over pixels of many samples approaches it), the linear basis with as many
+// components as independent products is exact, and both stay finite.
+TEST(SpectralSampling, HeroAndLinearBasisConvergeToOneNanometre) {
+  Scene scene = paper_scene("paper_translucency_under_F11.json", 64, 40);
+  const Render reference = brute_force_1nm(scene);
+  RenderOptions hero{EvaluationPath::Spectral};
+  hero.sampling = SpectralSampling::HeroWavelength;
+  double previous = 1e300;
+  for (int M : {1, 16, 256}) {
+    hero.hero_samples = M;
+    const double mean = delta_E00(reference, render(scene, hero)).mean;
+    EXPECT_LT(mean, previous) << M;
+    previous = mean;
+  }
+  EXPECT_LT(previous, 5.0);  // ~1/sqrt(M): 33 at M = 1 (bench), so ~2 at M = 256
+  RenderOptions basis{EvaluationPath::Spectral};
+  basis.sampling = SpectralSampling::LinearBasis;
+  basis.basis_components = 400;  // reduced to the rank of the scene's products
+  EXPECT_LT(delta_E00(reference, render(scene, basis)).max, 1e-3);
+  basis.keep_spectrum = true;
+  EXPECT_THROW(render(scene, basis), InvalidArgument);
+}
+
+// A point rule as the spectral grid: the 1 nm brute-force rule given as nodes and weights
+// renders what the uniform 1 nm grid renders.
+TEST(SpectralSampling, PointRuleGridEqualsUniformGrid) {
+  Scene scene = paper_scene("paper_colours_under_A.json", 64, 40);
+  const SpectralGrid uniform({380, 780, 1});
+  RenderOptions o{EvaluationPath::Spectral};
+  o.grid = std::make_shared<const SpectralGrid>(uniform.wavelengths_nm(), uniform.to_CIE_RGB(), "1 nm as a rule");
+  EXPECT_LT(delta_E00(brute_force_1nm(scene), render(scene, o)).max, 1e-6);
+  EXPECT_THROW(SpectralGrid({500, 400}, Eigen::Matrix<double, 3, 2>::Ones(), "decreasing"), InvalidArgument);
+  EXPECT_THROW(SpectralGrid({400, 500}, Eigen::Matrix<double, 3, 3>::Ones(), "wrong width"), InvalidArgument);
+}
+
 }  // namespace
 }  // namespace specshade

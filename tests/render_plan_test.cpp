@@ -1,0 +1,79 @@
+// The render plan: what a scene needs (issue 5, "skip what the scene does not need").
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "shading/render_plan.hpp"
+#include "shading/renderer.hpp"
+#include "shading/scene_json.hpp"
+#include "spectral/errors.hpp"
+#include "spectral/illuminants.hpp"
+
+namespace specshade {
+namespace {
+
+Scene paper_scene(const std::string& name) {
+  Scene s = read_scene_file((std::filesystem::path(SPECSHADE_SOURCE_DIR) / "data" / "scenes" / name).string());
+  s.width = 128;
+  s.height = 80;
+  return s;
+}
+
+TEST(RenderPlan, SkipsLightsOfWeightZeroAndBehindEveryVisiblePoint) {
+  Scene scene = paper_scene("paper_colours_under_A.json");
+  scene.lights.push_back({Eigen::Vector3d(0, 0, -1), "D65", illuminant("D65"), 1.0});  // from behind
+  scene.lights.push_back({Eigen::Vector3d(1, 0, 1), "F11", illuminant("F11"), 0.0});   // weight 0
+  const RenderPlan plan = plan_render(scene);
+  for (const ObjectPlan& o : plan.objects) {
+    EXPECT_EQ(o.active_lights, std::vector<std::size_t>{0});
+    ASSERT_EQ(o.skipped_lights.size(), 2u);
+    EXPECT_NE(o.skipped_lights[0].find("N·L <= 0"), std::string::npos);
+    EXPECT_NE(o.skipped_lights[1].find("weight"), std::string::npos);
+  }
+  // Skipping changes nothing: the lights contribute exactly 0.
+  Scene without = scene;
+  without.lights.resize(1);
+  const Render a = render(scene, {EvaluationPath::Spectral}), b = render(without, {EvaluationPath::Spectral});
+  for (int y = 0; y < scene.height; ++y)
+    for (int x = 0; x < scene.width; ++x) EXPECT_TRUE((a.cie_rgb.at(x, y) == b.cie_rgb.at(x, y)).all());
+  const std::string text = explain_plan(scene, plan, EvaluationPath::Exact);
+  EXPECT_NE(text.find("skipped light 1: behind every visible point"), std::string::npos) << text;
+  EXPECT_NE(text.find("skipped light 2: weight a_e = 0"), std::string::npos) << text;
+}
+
+TEST(RenderPlan, CoverageChainsFiltersAndHighlights) {
+  const Scene scene = paper_scene("paper_translucency_under_F11.json");
+  const RenderPlan plan = plan_render(scene);
+  EXPECT_EQ(plan.pixels, 128u * 80u);
+  EXPECT_EQ(plan.covered_pixels, plan.pixels);  // the wall fills the frame
+  ASSERT_EQ(plan.objects.size(), 4u);
+  EXPECT_TRUE(plan.objects[1].filter);
+  EXPECT_EQ(plan.filter_bit[1], 0);
+  EXPECT_EQ(plan.filter_bit[0], -1);
+  EXPECT_FALSE(plan.objects[3].highlight);  // the wall has W = 0
+  // The wall is seen directly and through the filter; the background never.
+  EXPECT_EQ(plan.objects[3].filter_masks.size(), 2u);
+  EXPECT_TRUE(plan.background_masks.empty());
+  EXPECT_FALSE(plan.rgb_path_exact);
+  EXPECT_GE(plan.chains.size(), 4u);
+
+  Scene empty = scene;
+  empty.objects.clear();
+  const RenderPlan none = plan_render(empty);
+  EXPECT_EQ(none.covered_pixels, 0u);
+  EXPECT_EQ(none.background_masks, std::vector<FilterMask>{0});
+  EXPECT_TRUE(none.rgb_path_exact);
+}
+
+TEST(RenderPlan, InvisibleObjectsAreSkipped) {
+  Scene scene = paper_scene("paper_colours_under_A.json");
+  scene.objects[1].shape = Sphere{Eigen::Vector3d(100, 0, 0), 1.0};  // outside the frame
+  const RenderPlan plan = plan_render(scene);
+  EXPECT_FALSE(plan.objects[1].visible);
+  EXPECT_TRUE(plan.objects[1].active_lights.empty());
+  EXPECT_NE(explain_plan(scene, plan, EvaluationPath::RGBShortcut).find("not visible"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace specshade
