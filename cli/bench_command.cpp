@@ -107,12 +107,27 @@ nlohmann::json method_json(const MethodRow& r) {
           {"dE00_p95", r.delta_E00_p95}, {"dE00_max", r.delta_E00_max}};
 }
 
+// One colour per method family (matplotlib's tab10).
+std::string family_colour(MethodFamily family) {
+  switch (family) {
+    case MethodFamily::BruteForce: return "#1f77b4";
+    case MethodFamily::ASTME2022: return "#ff7f0e";
+    case MethodFamily::ASTME308: return "#2ca02c";
+    case MethodFamily::GaussianQuadrature: return "#d62728";
+    case MethodFamily::HeroWavelength: return "#9467bd";
+    case MethodFamily::LinearBasis: return "#8c564b";
+    case MethodFamily::RGBShortcut: return "#e377c2";
+    case MethodFamily::ExactPath: return "#17becf";
+  }
+  return "#7f7f7f";
+}
+
 // Time against max ΔE00 on log axes, the Pareto front drawn.
 std::string pareto_plot(const std::vector<MethodRow>& rows, const std::string& title, const std::string& x_label) {
   std::vector<SvgPoint> points;
   for (const MethodRow& r : rows)
     if (std::isfinite(r.ns_per_spectrum) && r.ns_per_spectrum > 0)
-      points.push_back({r.ns_per_spectrum, std::max(r.delta_E00_max, 1e-7), r.name, ""});
+      points.push_back({r.ns_per_spectrum, std::max(r.delta_E00_max, 1e-7), r.name, family_colour(r.family)});
   SvgAxes axes;
   axes.title = title;
   axes.x_label = x_label;

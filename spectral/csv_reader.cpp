@@ -34,17 +34,25 @@ std::vector<std::string_view> split(std::string_view line, char separator) {
   return cells;
 }
 
+// "nan", "inf" or "infinity" in any case, with an optional sign (no allocation: this runs
+// for every cell of large files).
 bool is_nan_or_inf(std::string_view cell) {
-  std::string lower(cell);
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (!lower.empty() && (lower[0] == '-' || lower[0] == '+')) lower.erase(0, 1);
-  return lower == "nan" || lower == "inf" || lower == "infinity";
+  if (!cell.empty() && (cell.front() == '-' || cell.front() == '+')) cell.remove_prefix(1);
+  auto equals_lower = [cell](std::string_view word) {
+    if (cell.size() != word.size()) return false;
+    for (std::size_t i = 0; i < word.size(); ++i)
+      if (std::tolower(static_cast<unsigned char>(cell[i])) != word[i]) return false;
+    return true;
+  };
+  return equals_lower("nan") || equals_lower("inf") || equals_lower("infinity");
 }
 
 // Parses a whole cell as a number (decimal or exponent form). Rejects nan and inf (which
 // std::from_chars accepts) and a sign after '+'.
 std::optional<double> parse_number(std::string_view cell) {
-  if (cell.empty() || is_nan_or_inf(cell)) return std::nullopt;
+  if (cell.empty()) return std::nullopt;
+  const char lead = cell.size() > 1 && (cell.front() == '-' || cell.front() == '+') ? cell[1] : cell.front();
+  if ((lead == 'n' || lead == 'N' || lead == 'i' || lead == 'I') && is_nan_or_inf(cell)) return std::nullopt;
   if (cell.front() == '+') {
     cell.remove_prefix(1);
     if (cell.empty() || cell.front() == '-') return std::nullopt;
@@ -68,9 +76,7 @@ char detect_separator(std::string_view header) {
   return ',';
 }
 
-}  // namespace
-
-SpectralTable read_spectral_csv(std::istream& input, const std::string& source) {
+SpectralTable parse_spectral_csv(std::string_view input, const std::string& source) {
   SpectralTable table;
   table.source = source;
   std::vector<std::string> labels;
@@ -78,12 +84,16 @@ SpectralTable read_spectral_csv(std::istream& input, const std::string& source) 
   std::vector<std::vector<double>> rows;
   char separator = ',';
   bool have_header = false;
-  std::string line;
   std::size_t line_number = 0;
   std::size_t header_line = 0;
   std::size_t first_data_line = 0;
 
-  while (std::getline(input, line)) {
+  // Lines as std::getline splits them: at '\n', a final line without one included.
+  for (std::size_t position = 0; position < input.size();) {
+    const std::size_t newline = input.find('\n', position);
+    const std::string_view line =
+        input.substr(position, newline == std::string_view::npos ? std::string_view::npos : newline - position);
+    position = newline == std::string_view::npos ? input.size() : newline + 1;
     ++line_number;
     std::string_view text = trim(line);
     if (line_number == 1 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 BOM
@@ -122,14 +132,17 @@ SpectralTable read_spectral_csv(std::istream& input, const std::string& source) 
     std::vector<double> values(labels.size());
     for (std::size_t i = 0; i < cells.size(); ++i) {
       const auto value = parse_number(cells[i]);
-      const std::string column = i == 0 ? "wavelength_nm" : "'" + labels[i - 1] + "'";
-      if (!value) {
-        if (is_nan_or_inf(cells[i]))
-          throw ParseError(source, line_number, "column " + column + ": '" + std::string(cells[i]) + "' is not a finite number");
-        throw ParseError(source, line_number, "column " + column + ": expected a number, found '" + std::string(cells[i]) + "'");
-      }
-      if (!std::isfinite(*value))
+      // The column's name for a message (built only when there is one to give).
+      auto column_name = [&] { return i == 0 ? std::string("wavelength_nm") : std::string("'").append(labels[i - 1]).append("'"); };
+      if (!value || !std::isfinite(*value)) {
+        const std::string column = column_name();
+        if (!value) {
+          if (is_nan_or_inf(cells[i]))
+            throw ParseError(source, line_number, "column " + column + ": '" + std::string(cells[i]) + "' is not a finite number");
+          throw ParseError(source, line_number, "column " + column + ": expected a number, found '" + std::string(cells[i]) + "'");
+        }
         throw ParseError(source, line_number, "column " + column + ": '" + std::string(cells[i]) + "' is out of range");
+      }
       if (i == 0) {
         if (!wavelengths.empty() && !(*value > wavelengths.back()))
           throw ParseError(source, line_number, "wavelength " + std::string(cells[0]) + " nm " +
@@ -143,7 +156,6 @@ SpectralTable read_spectral_csv(std::istream& input, const std::string& source) 
     if (rows.empty()) first_data_line = line_number;
     rows.push_back(std::move(values));
   }
-  if (input.bad()) throw ParseError(source, 0, "read error");
   if (!have_header) throw ParseError(source, 0, "empty file; expected a header 'wavelength_nm,<sample>...' and rows of numbers");
   if (rows.empty()) throw ParseError(source, header_line, "header but no data rows; expected rows 'wavelength_nm,value...'");
   if (wavelengths.back() <= 20.0)
@@ -170,9 +182,17 @@ SpectralTable read_spectral_csv(std::istream& input, const std::string& source) 
   return table;
 }
 
+}  // namespace
+
+SpectralTable read_spectral_csv(std::istream& input, const std::string& source) {
+  std::ostringstream contents;
+  contents << input.rdbuf();
+  if (input.bad()) throw ParseError(source, 0, "read error");
+  return parse_spectral_csv(contents.view(), source);
+}
+
 SpectralTable read_spectral_csv_text(std::string_view text, const std::string& source_name) {
-  std::istringstream input{std::string(text)};
-  return read_spectral_csv(input, source_name);
+  return parse_spectral_csv(text, source_name);
 }
 
 SpectralTable read_spectral_csv_file(const std::string& path) {

@@ -74,7 +74,7 @@ SpectralTable read_spectral_file(const std::string& path) {
   std::ostringstream contents;
   contents << input.rdbuf();
   if (input.bad()) throw ParseError(path, 0, "cannot open file for reading");
-  return read_spectral_text(contents.str(), path);
+  return read_spectral_text(contents.view(), path);  // parsed in place, not copied
 }
 
 }  // namespace specshade

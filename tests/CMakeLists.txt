@@ -1,9 +1,10 @@
 find_package(GTest CONFIG REQUIRED)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
 include(GoogleTest)
 
 file(GLOB SPECSHADE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(specshade_tests ${SPECSHADE_TEST_SOURCES})
-target_link_libraries(specshade_tests PRIVATE specshade::spectral specshade::shading specshade_cli GTest::gtest_main specshade_warnings)
+target_link_libraries(specshade_tests PRIVATE specshade::spectral specshade::shading specshade_cli nlohmann_json::nlohmann_json GTest::gtest_main specshade_warnings)
 target_compile_definitions(specshade_tests PRIVATE
   SPECSHADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SPECSHADE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -51,3 +52,14 @@ set_tests_properties(cli_atlas PROPERTIES FIXTURES_SETUP atlas_report)
 add_test(NAME cli_atlas_renders_in_chromium
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh ${CMAKE_CURRENT_BINARY_DIR}/atlas/index.html)
 set_tests_properties(cli_atlas_renders_in_chromium PROPERTIES FIXTURES_REQUIRED atlas_report)
+
+# `specshade bench` on the paper scenes at a small size, and its HTML report in a browser.
+add_test(NAME cli_bench
+         COMMAND specshade bench --sections colorchecker,scenes,figures --width 96 --height 60 --figure-tile 32 --repeats 1
+                 --scene ${PROJECT_SOURCE_DIR}/data/scenes/paper_metals_under_D65_and_A.json
+                 --scene ${PROJECT_SOURCE_DIR}/data/scenes/paper_translucency_under_F11.json
+                 --report ${CMAKE_CURRENT_BINARY_DIR}/bench_report --json ${CMAKE_CURRENT_BINARY_DIR}/bench.json)
+set_tests_properties(cli_bench PROPERTIES FIXTURES_SETUP bench_report PASS_REGULAR_EXPRESSION "fastest meeting max")
+add_test(NAME cli_bench_report_renders_in_chromium
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh ${CMAKE_CURRENT_BINARY_DIR}/bench_report/index.html)
+set_tests_properties(cli_bench_report_renders_in_chromium PROPERTIES FIXTURES_REQUIRED bench_report)

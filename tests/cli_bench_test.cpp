@@ -1,0 +1,124 @@
+// `specshade bench` and the render options of issue 5 (`--path exact|auto`, `--explain`)
+// in-process, on small images: the JSON tables, the picks, the report.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli/commands.hpp"
+#include "shading/exr_io.hpp"
+
+namespace specshade::cli {
+namespace {
+
+int run_bench_cli(std::vector<std::string> args, std::string* out_text, std::string* err_text) {
+  args.insert(args.begin(), "specshade");
+  std::vector<const char*> argv;
+  for (const auto& a : args) argv.push_back(a.c_str());
+  std::ostringstream out, err;
+  const int status = run(static_cast<int>(argv.size()), argv.data(), out, err);
+  *out_text = out.str();
+  *err_text = err.str();
+  return status;
+}
+
+std::string scene_file(const char* name) { return std::string(SPECSHADE_SOURCE_DIR) + "/data/scenes/" + name; }
+
+class CliBench : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("specshade_cli_bench_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::filesystem::path dir_;
+};
+
+TEST_F(CliBench, ScenesAndFiguresTablesWithPicks) {
+  std::string out, err;
+  ASSERT_EQ(run_bench_cli({"bench", "--sections", "scenes,figures", "--scene", scene_file("paper_metals_under_D65_and_A.json"),
+                           "--width", "48", "--height", "30", "--figure-tile", "16", "--repeats", "1", "--tolerance",
+                           "0.001", "--tolerance", "0.1", "--json", path("bench.json"), "--report", path("report")},
+                          &out, &err),
+            0)
+      << err;
+  std::ifstream in(path("bench.json"));
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["tables"].size(), 1u);
+  const auto& rows = j["tables"][0]["rows"];
+  EXPECT_EQ(rows.size(), 24u);  // 2 RGB, 4 brute force, 2 E2022, 6 Gauss, 4 hero, 5 Peercy, exact
+  bool exact_found = false;
+  for (const auto& r : rows) {
+    EXPECT_GT(r["ns_per_item"].get<double>(), 0.0) << r["method"];
+    if (r["method"] == "brute force 1 nm") {
+      EXPECT_EQ(r["dE00_max"].get<double>(), 0.0);
+    }
+    if (r["method"] == "exact path") {
+      exact_found = true;
+      EXPECT_LE(r["dE00_max"].get<double>(), 1e-3);
+    }
+  }
+  EXPECT_TRUE(exact_found);
+  // The pick for 1e-3 meets it and no row meeting it is faster.
+  const auto& pick = j["tables"][0]["picks"][0];
+  EXPECT_EQ(pick["tolerance"].get<double>(), 1e-3);
+  ASSERT_TRUE(pick["method"].is_string());
+  double pick_ns = 0;
+  for (const auto& r : rows)
+    if (r["method"] == pick["method"]) pick_ns = r["ns_per_item"].get<double>();
+  for (const auto& r : rows)
+    if (r["dE00_max"].get<double>() <= 1e-3) {
+      EXPECT_GE(r["ns_per_item"].get<double>(), pick_ns) << r["method"];
+    }
+  EXPECT_EQ(j["figures"].size(), 9u);
+  for (const auto& f : j["figures"]) EXPECT_LE(f["exact_dE00_max"].get<double>(), 1e-3) << f["figure"];
+  EXPECT_TRUE(std::filesystem::exists(path("report/index.html")));
+  EXPECT_NE(out.find("fastest meeting max ΔE00"), std::string::npos);
+}
+
+TEST_F(CliBench, BatchSectionReportsTheRatioToThePlainProduct) {
+  std::string out, err;
+  ASSERT_EQ(run_bench_cli({"bench", "--sections", "batch", "--json", path("batch.json")}, &out, &err), 0) << err;
+  std::ifstream in(path("batch.json"));
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["batch"].size(), 4u);
+  for (const auto& r : j["batch"]) EXPECT_GT(r["ratio_to_plain_product"].get<double>(), 0.0);
+}
+
+TEST_F(CliBench, BadSceneFailsBeforeTimingAndWritesNothing) {
+  std::string out, err;
+  EXPECT_EQ(run_bench_cli({"bench", "--scene", path("missing.json"), "--json", path("x.json")}, &out, &err), 1);
+  EXPECT_NE(err.find("missing.json"), std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(path("x.json")));
+  EXPECT_EQ(run_bench_cli({"bench", "--sections", "nonsense"}, &out, &err), 2);
+  EXPECT_EQ(run_bench_cli({"bench", "--repeats", "0"}, &out, &err), 2);
+}
+
+TEST_F(CliBench, RenderExactAutoAndExplain) {
+  std::string out, err;
+  ASSERT_EQ(run_bench_cli({"render", scene_file("paper_translucency_under_F11.json"), "--path", "auto", "--explain", "-o",
+                           path("a.exr")},
+                          &out, &err),
+            0)
+      << err;
+  EXPECT_NE(err.find("--path auto chose exact"), std::string::npos) << err;
+  EXPECT_NE(err.find("products of spectra integrated once"), std::string::npos) << err;
+  EXPECT_NE(err.find("T(translucent cyan filter)"), std::string::npos) << err;
+  EXPECT_EQ(read_exr_rgb(path("a.exr")).image.width(), 512);
+  ASSERT_EQ(run_bench_cli({"render", scene_file("paper_colours_under_A.json"), "--path", "auto", "-o", path("b.exr")}, &out,
+                          &err),
+            0);
+  EXPECT_NE(err.find("--path auto chose rgb"), std::string::npos) << err;
+  EXPECT_EQ(run_bench_cli({"render", scene_file("paper_colours_under_A.json"), "--path", "exact", "--tolerance", "0", "-o",
+                           path("c.exr")},
+                          &out, &err),
+            2);
+  EXPECT_FALSE(std::filesystem::exists(path("c.exr")));
+}
+
+}  // namespace
+}  // namespace specshade::cli
