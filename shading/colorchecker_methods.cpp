@@ -90,6 +90,38 @@ class PointRuleMethod final : public PreparedMethod {
   Eigen::VectorXd S_;  // light at the nodes; empty when folded into W_ (E308)
 };
 
+// The ColorChecker's exact path: the 1 nm reference is linear in the patch values at their
+// own wavelengths (their interpolation to 1 nm is a matrix L), so XYZ_p = (W₁ diag(S₁) L) R_p
+// with the product folded once: the reference to rounding, at the cost of the data's own
+// sampling (36 values for the BabelColor 380-730 nm, 10 nm patches). The batch path of
+// tristimulus.hpp (msds_to_XYZ) folds the same way.
+class FoldedReferenceMethod final : public PreparedMethod {
+ public:
+  FoldedReferenceMethod(const SpectralDistribution& light, const MultiSpectralDistributions& reflectances,
+                        const MethodSettings& settings)
+      : R_(reflectances.values()) {
+    const std::vector<double>& native = reflectances.wavelengths_nm();
+    const auto n = static_cast<Eigen::Index>(native.size());
+    std::vector<std::string> labels(native.size(), "e");
+    // L: the interpolation of each unit vector e_j on the native wavelengths, at 1 nm.
+    const MultiSpectralDistributions unit(native, Eigen::MatrixXd::Identity(n, n), labels, "unit", reflectances.interpolation(),
+                                          reflectances.extrapolation());
+    const Eigen::MatrixXd L = unit.resampled(grid_1nm(settings)).values();
+    const TristimulusWeights weights =
+        tristimulus_weights(settings.observer, &light, TristimulusMethod::Integration, {settings.start_nm, settings.end_nm, 1.0});
+    W_ = weights.matrix * L;
+  }
+  void compute(std::span<Eigen::Vector3d> XYZ) const override {
+    for (Eigen::Index p = 0; p < R_.cols(); ++p) XYZ[static_cast<std::size_t>(p)] = W_ * R_.col(p);
+  }
+  std::size_t spectrum_count() const override { return static_cast<std::size_t>(R_.cols()); }
+  std::size_t wavelength_count() const override { return static_cast<std::size_t>(W_.cols()); }
+
+ private:
+  Eigen::Matrix3Xd W_;
+  Eigen::MatrixXd R_;  // native wavelengths x patches
+};
+
 // Hero wavelengths: R_p and S looked up linearly in 1 nm tables at the sampled wavelengths.
 class HeroMethod final : public PreparedMethod {
  public:
@@ -237,7 +269,7 @@ std::string method_name(const IntegrationMethod& method) {
       return std::string(method.hero_pdf == HeroPdf::Visible ? "hero visible x" : "hero uniform x") + p;
     case MethodFamily::LinearBasis: return "Peercy m=" + p;
     case MethodFamily::RGBShortcut: return "RGB shortcut";
-    case MethodFamily::ExactPath: return "exact path";
+    case MethodFamily::ExactPath: return "exact 1 nm folded";
   }
   return "?";
 }
@@ -251,6 +283,7 @@ std::vector<IntegrationMethod> issue5_methods() {
   for (HeroPdf pdf : {HeroPdf::Visible, HeroPdf::Uniform})
     for (std::size_t M : {1, 4, 16, 64}) methods.push_back({MethodFamily::HeroWavelength, M, pdf});
   for (std::size_t m : {3, 4, 6, 8, 12}) methods.push_back({MethodFamily::LinearBasis, m});
+  methods.push_back({MethodFamily::ExactPath, 0});
   return methods;
 }
 
@@ -261,6 +294,7 @@ std::unique_ptr<PreparedMethod> prepare_method(const IntegrationMethod& method, 
   const MultiSpectralDistributions& cmfs = cmfs_XYZ(settings.observer);
   const double start = settings.start_nm, end = settings.end_nm;
   const auto parameter = static_cast<double>(method.parameter);
+  if (method.family == MethodFamily::ExactPath) return std::make_unique<FoldedReferenceMethod>(light, reflectances, settings);
   if (method.family == MethodFamily::ASTME308)  // the light is in the weights; R ≡ 1 → Y = 100
     return std::make_unique<PointRuleMethod>(astm_e308_rule(cmfs, kLuminanceXYZ, light, start, end, parameter), 100.0,
                                              reflectances, nullptr);

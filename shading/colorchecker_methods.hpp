@@ -49,7 +49,8 @@
 
 namespace specshade {
 
-// RGBShortcut and ExactPath occur only for scenes (scene_methods.hpp).
+// RGBShortcut occurs only for scenes (scene_methods.hpp); ExactPath is, for spectra, the 1 nm
+// reference folded onto the data's own wavelengths, for scenes the exact evaluation path.
 enum class MethodFamily { BruteForce, ASTME2022, ASTME308, GaussianQuadrature, HeroWavelength, LinearBasis, RGBShortcut, ExactPath };
 
 // "brute force", "ASTM E2022 (E)", "ASTM E308", "Gaussian quadrature", "hero wavelength", "linear basis",
@@ -67,7 +68,7 @@ std::string method_name(const IntegrationMethod& method);
 
 // The methods of issue 5, in this order: brute force 1, 5, 10, 20 nm; ASTM E2022 (E) 10, 20 nm;
 // ASTM E308 10, 20 nm; Gauss k = 3, 4, 6, 8, 12, 16; hero visible and hero uniform M = 1, 4,
-// 16, 64; Peercy m = 3, 4, 6, 8, 12.
+// 16, 64; Peercy m = 3, 4, 6, 8, 12; exact (the 1 nm reference folded onto the data's grid).
 std::vector<IntegrationMethod> issue5_methods();
 
 struct MethodSettings {

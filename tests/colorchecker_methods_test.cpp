@@ -55,6 +55,23 @@ TEST(ColorCheckerMethods, BruteForce1nmIsTheReference) {
   }
 }
 
+// The 1 nm reference folded onto the patches' own 36 wavelengths (their interpolation is a
+// matrix): the reference to rounding with 36 values per spectrum.
+TEST(ColorCheckerMethods, FoldedReferenceIsExactOnTheDataGrid) {
+  for (const char* name : {"D65", "A", "F2", "F11"}) {
+    const auto light = illuminant(name);
+    const ReferenceColours reference = reference_colours(light, colorchecker());
+    const auto prepared = prepare_method({MethodFamily::ExactPath, 0}, light, colorchecker());
+    EXPECT_EQ(prepared->wavelength_count(), 36u);
+    std::vector<Eigen::Vector3d> XYZ(24);
+    prepared->compute(XYZ);
+    double worst = 0.0;
+    for (Eigen::Index p = 0; p < 24; ++p)
+      worst = std::max(worst, (XYZ[static_cast<std::size_t>(p)] - reference.XYZ.col(p)).cwiseAbs().maxCoeff());
+    EXPECT_LE(worst, 1e-11) << name;
+  }
+}
+
 TEST(ColorCheckerMethods, ErrorsOfTheStandardAndOfPointSampling) {
   std::vector<std::vector<MethodRow>> tables;
   for (const char* name : {"D65", "A", "F2", "F11"}) tables.push_back(evaluate_colorchecker_methods(illuminant(name), untimed()));
