@@ -18,11 +18,19 @@ namespace specshade {
 
 namespace {
 
+// One method: the render options and, for brute force, the wavelength interval.
 struct SceneMethod {
   std::string name;
   MethodFamily family;
   std::size_t parameter;
-  std::function<Render(const Scene&)> run;
+  RenderOptions options;
+  double interval_nm = 0;  // > 0: the scene's wavelengths at this interval
+  Render run(const Scene& scene) const {
+    if (interval_nm <= 0) return render(scene, options);
+    Scene at = scene;
+    at.wavelengths.interval_nm = interval_nm;
+    return render(at, options);
+  }
 };
 
 double median(std::vector<double> v) {
@@ -71,24 +79,20 @@ Render brute_force(const Scene& scene, double interval_nm, const SceneMethodSett
 std::vector<SceneMethod> scene_methods(const Scene& scene, const SceneMethodSettings& s) {
   std::vector<SceneMethod> methods;
   const double start = scene.wavelengths.start_nm, end = scene.wavelengths.end_nm;
-  for (RGBLights lights : {RGBLights::White, RGBLights::Actual})
-    methods.push_back({"RGB shortcut (" + to_string(lights) + " lights)", MethodFamily::RGBShortcut, 0,
-                       [&s, lights](const Scene& sc) {
-                         RenderOptions o = options(EvaluationPath::RGBShortcut, s);
-                         o.rgb_lights = lights;
-                         return render(sc, o);
-                       }});
+  const RenderOptions spectral = options(EvaluationPath::Spectral, s);
+  for (RGBLights lights : {RGBLights::White, RGBLights::Actual}) {
+    RenderOptions o = options(EvaluationPath::RGBShortcut, s);
+    o.rgb_lights = lights;
+    methods.push_back({"RGB shortcut (" + to_string(lights) + " lights)", MethodFamily::RGBShortcut, 0, o});
+  }
   for (std::size_t interval : {1, 5, 10, 20})
-    methods.push_back({"brute force " + std::to_string(interval) + " nm", MethodFamily::BruteForce, interval,
-                       [&s, interval](const Scene& sc) { return brute_force(sc, static_cast<double>(interval), s); }});
+    methods.push_back({"brute force " + std::to_string(interval) + " nm", MethodFamily::BruteForce, interval, spectral,
+                       static_cast<double>(interval)});
   // Point rules for r̄ḡb̄ as grids; built once here (their set-up is not per render).
-  auto rule_method = [&](WavelengthRule rule, MethodFamily family, std::size_t parameter) {
-    auto grid = std::make_shared<const SpectralGrid>(rule.wavelengths_nm, rule.weights, rule.name);
-    methods.push_back({rule.name, family, parameter, [&s, grid](const Scene& sc) {
-                         RenderOptions o = options(EvaluationPath::Spectral, s);
-                         o.grid = grid;
-                         return render(sc, o);
-                       }});
+  auto rule_method = [&](const WavelengthRule& rule, MethodFamily family, std::size_t parameter) {
+    RenderOptions o = spectral;
+    o.grid = std::make_shared<const SpectralGrid>(rule.wavelengths_nm, rule.weights, rule.name);
+    methods.push_back({rule.name, family, parameter, o});
   };
   const MultiSpectralDistributions& rgb = cmfs_CIE1931_RGB();
   const Eigen::RowVector3d l = CIE1931_RGB_luminance();
@@ -97,24 +101,19 @@ std::vector<SceneMethod> scene_methods(const Scene& scene, const SceneMethodSett
   for (std::size_t k : {3, 4, 6, 8, 12, 16})
     rule_method(gaussian_quadrature_rule(rgb, l, start, end, k, QuadratureWeight::AbsoluteLuminance),
                 MethodFamily::GaussianQuadrature, k);
-  for (int M : {1, 4, 16, 64})
-    methods.push_back({"hero x" + std::to_string(M), MethodFamily::HeroWavelength, static_cast<std::size_t>(M),
-                       [&s, M](const Scene& sc) {
-                         RenderOptions o = options(EvaluationPath::Spectral, s);
-                         o.sampling = SpectralSampling::HeroWavelength;
-                         o.hero_samples = M;
-                         return render(sc, o);
-                       }});
-  for (int m : {3, 4, 6, 8, 12})
-    methods.push_back({"Peercy m=" + std::to_string(m), MethodFamily::LinearBasis, static_cast<std::size_t>(m),
-                       [&s, m](const Scene& sc) {
-                         RenderOptions o = options(EvaluationPath::Spectral, s);
-                         o.sampling = SpectralSampling::LinearBasis;
-                         o.basis_components = m;
-                         return render(sc, o);
-                       }});
-  methods.push_back({"exact path", MethodFamily::ExactPath, 0,
-                     [&s](const Scene& sc) { return render(sc, options(EvaluationPath::Exact, s)); }});
+  for (int M : {1, 4, 16, 64}) {
+    RenderOptions o = spectral;
+    o.sampling = SpectralSampling::HeroWavelength;
+    o.hero_samples = M;
+    methods.push_back({"hero x" + std::to_string(M), MethodFamily::HeroWavelength, static_cast<std::size_t>(M), o});
+  }
+  for (int m : {3, 4, 6, 8, 12}) {
+    RenderOptions o = spectral;
+    o.sampling = SpectralSampling::LinearBasis;
+    o.basis_components = m;
+    methods.push_back({"Peercy m=" + std::to_string(m), MethodFamily::LinearBasis, static_cast<std::size_t>(m), o});
+  }
+  methods.push_back({"exact path", MethodFamily::ExactPath, 0, options(EvaluationPath::Exact, s)});
   return methods;
 }
 
@@ -131,7 +130,7 @@ std::vector<MethodRow> evaluate_scene_methods(const Scene& scene_in, const Scene
   const Render reference = brute_force(scene, 1.0, settings);
   std::vector<MethodRow> rows;
   for (const SceneMethod& m : scene_methods(scene, settings)) {
-    const Timed t = timed(m.run, scene, settings.timing_runs);
+    const Timed t = timed([&m](const Scene& sc) { return m.run(sc); }, scene, settings.timing_runs);
     const ErrorStatistics e = delta_E00(reference, t.render);
     MethodRow row;
     row.name = m.name;

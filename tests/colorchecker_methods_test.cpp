@@ -38,19 +38,25 @@ const MethodRow& row_named(const std::vector<MethodRow>& rows, const std::string
   throw std::runtime_error("no row " + name);
 }
 
+// The largest |ΔXYZ| of a prepared method against the 1 nm reference, and its node count.
+std::pair<double, std::size_t> max_XYZ_error(const IntegrationMethod& method, const SpectralDistribution& light) {
+  const ReferenceColours reference = reference_colours(light, colorchecker());
+  const auto prepared = prepare_method(method, light, colorchecker());
+  EXPECT_EQ(prepared->spectrum_count(), 24u);
+  std::vector<Eigen::Vector3d> XYZ(24);
+  prepared->compute(XYZ);
+  double worst = 0.0;
+  for (Eigen::Index p = 0; p < 24; ++p)
+    worst = std::max(worst, (XYZ[static_cast<std::size_t>(p)] - reference.XYZ.col(p)).cwiseAbs().maxCoeff());
+  return {worst, prepared->wavelength_count()};
+}
+
 TEST(ColorCheckerMethods, BruteForce1nmIsTheReference) {
   for (const char* name : {"D65", "A", "F2", "F11"}) {
     const auto light = illuminant(name);
-    const ReferenceColours reference = reference_colours(light, colorchecker());
-    EXPECT_NEAR(reference.white_XYZ[1], 100.0, 1e-12);
-    const auto prepared = prepare_method({MethodFamily::BruteForce, 1}, light, colorchecker());
-    ASSERT_EQ(prepared->spectrum_count(), 24u);
-    EXPECT_EQ(prepared->wavelength_count(), 401u);
-    std::vector<Eigen::Vector3d> XYZ(24);
-    prepared->compute(XYZ);
-    double worst = 0.0;
-    for (Eigen::Index p = 0; p < 24; ++p)
-      worst = std::max(worst, (XYZ[static_cast<std::size_t>(p)] - reference.XYZ.col(p)).cwiseAbs().maxCoeff());
+    EXPECT_NEAR(reference_colours(light, colorchecker()).white_XYZ[1], 100.0, 1e-12);
+    const auto [worst, nodes] = max_XYZ_error({MethodFamily::BruteForce, 1}, light);
+    EXPECT_EQ(nodes, 401u);
     EXPECT_LE(worst, 1e-12) << name;  // XYZ up to ~100: ~1e-14 relative
   }
 }
@@ -59,15 +65,8 @@ TEST(ColorCheckerMethods, BruteForce1nmIsTheReference) {
 // matrix): the reference to rounding with 36 values per spectrum.
 TEST(ColorCheckerMethods, FoldedReferenceIsExactOnTheDataGrid) {
   for (const char* name : {"D65", "A", "F2", "F11"}) {
-    const auto light = illuminant(name);
-    const ReferenceColours reference = reference_colours(light, colorchecker());
-    const auto prepared = prepare_method({MethodFamily::ExactPath, 0}, light, colorchecker());
-    EXPECT_EQ(prepared->wavelength_count(), 36u);
-    std::vector<Eigen::Vector3d> XYZ(24);
-    prepared->compute(XYZ);
-    double worst = 0.0;
-    for (Eigen::Index p = 0; p < 24; ++p)
-      worst = std::max(worst, (XYZ[static_cast<std::size_t>(p)] - reference.XYZ.col(p)).cwiseAbs().maxCoeff());
+    const auto [worst, nodes] = max_XYZ_error({MethodFamily::ExactPath, 0}, illuminant(name));
+    EXPECT_EQ(nodes, 36u);
     EXPECT_LE(worst, 1e-11) << name;
   }
 }
