@@ -178,20 +178,18 @@ TEST(WavelengthRule, GaussianQuadratureIsExactForPolynomialsUpToDegree2kMinus1) 
       EXPECT_LE(relative, 1e-10) << "k " << k << " degree " << degree;
     }
     // Degree 2k: Π (λ - λ_i)² vanishes at every node, so the rule gives 0 for a positive integral.
-    std::vector<double> node_square;
-    for (double w : brute.wavelengths_nm) {
-      double p = 1.0;
-      for (double node : gauss.wavelengths_nm) p *= (w - node) * (w - node) / (200.0 * 200.0);
-      node_square.push_back(p);
-    }
-    const double b = channel_sum(brute, node_square) / brute_one;
+    auto node_polynomial_squared = [&gauss](const std::vector<double>& wavelengths_nm) {
+      std::vector<double> values;
+      for (double w : wavelengths_nm) {
+        double p = 1.0;
+        for (double node : gauss.wavelengths_nm) p *= (w - node) * (w - node) / (200.0 * 200.0);
+        values.push_back(p);
+      }
+      return values;
+    };
+    const double b = channel_sum(brute, node_polynomial_squared(brute.wavelengths_nm)) / brute_one;
     EXPECT_GT(b, 0.0) << "k " << k;
-    std::vector<double> at_nodes;
-    for (double w : gauss.wavelengths_nm) {
-      double p = 1.0;
-      for (double node : gauss.wavelengths_nm) p *= (w - node) * (w - node) / (200.0 * 200.0);
-      at_nodes.push_back(p);
-    }
+    const std::vector<double> at_nodes = node_polynomial_squared(gauss.wavelengths_nm);
     const double g = channel_sum(gauss, at_nodes) / gauss_one;
     smallest_miss = std::min(smallest_miss, std::abs(g - b) / b);
     EXPECT_GT(std::abs(g - b) / b, 0.5) << "k " << k;
