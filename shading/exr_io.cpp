@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "shading/atomic_write.hpp"
+#include "shading/exr_header_check.hpp"
 #include "spectral/errors.hpp"
 
 namespace specshade {
@@ -105,10 +106,13 @@ void add_rgb_channels(Imf::Header& header, Imf::FrameBuffer& frame_buffer, std::
   }
 }
 
-// Opens an OpenEXR file for reading, with a clear message for a missing file.
+// Opens an OpenEXR file for reading, with a clear message for a missing file. The header is
+// checked against the file first (shading/exr_header_check.hpp): OpenEXR allocates what it
+// declares.
 std::unique_ptr<Imf::InputFile> open_exr(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw Error(path + ": cannot read: no such file");
+  check_exr_file(path);
   try {
     return std::make_unique<Imf::InputFile>(path.c_str());
   } catch (const std::exception& e) {

@@ -59,7 +59,9 @@ void write_exr_rgb(const std::string& path, const ImageRGB& image, ExrPixelType 
                    const Chromaticities& chromaticities);
 
 // Reads the R, G and B channels of an OpenEXR file (any pixel type; its data window).
-// Throws Error naming the path if the file is missing, not OpenEXR, or lacks R, G or B.
+// Throws Error naming the path if the file is missing, not OpenEXR, or lacks R, G or B;
+// ParseError naming the path, before anything is allocated, when its header does not agree
+// with the file or exceeds the read budget (shading/exr_header_check.hpp).
 ExrRgbImage read_exr_rgb(const std::string& path);
 
 // ---- Spectral layout (Fichet et al. 2021) ----
@@ -90,8 +92,9 @@ void write_spectral_exr(const std::string& path, const SpectralImage& image, con
 // Reads the S0.* channels of a spectral OpenEXR file, bands sorted by wavelength (the names
 // carry six decimals, so a wavelength reads back within 5e-7 nm of what was written).
 // Throws Error naming the path for a file that is missing, not OpenEXR, or not spectral (no
-// S0 channels; a reflective file, with T.* channels only, is named as such). Polarised files
-// read as their S0 (total intensity) bands; S1..S3 are ignored.
+// S0 channels; a reflective file, with T.* channels only, is named as such), ParseError as
+// read_exr_rgb for a header that disagrees with the file or exceeds the read budget.
+// Polarised files read as their S0 (total intensity) bands; S1..S3 are ignored.
 SpectralImage read_spectral_exr(const std::string& path);
 
 }  // namespace specshade
