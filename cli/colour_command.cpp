@@ -121,7 +121,7 @@ Command add_colour_command(CLI::App& app) {
   sub->add_option("FILE", o->files,
                   "Spectral files (CSV: wavelength_nm then one column per sample; CGATS .sp/.ti3) or a built-in set: "
                   "colorchecker, colorchecker-ohta, cri-tcs (default: colorchecker)");
-  return {sub, [o](std::ostream& out, std::ostream&) {
+  return {sub, [o](std::ostream& out, std::ostream& err) {
             ColourSettings settings;
             settings.observer = parse_observer(o->observer);
             settings.method = parse_tristimulus_method(o->method);
@@ -133,7 +133,13 @@ Command add_colour_command(CLI::App& app) {
             settings.emissive = o->emissive;
             const auto light = load_illuminant(o->illuminant, o->illuminant_column);
             const ColourCalculator calculator(light, settings);
-            const auto samples = load_samples(o->files.empty() ? std::vector<std::string>{"colorchecker"} : o->files);
+            // Without --emissive the samples are reflectances: values outside [0, 1] warn.
+            std::vector<std::string> warnings;
+            const auto samples = load_samples(o->files.empty() ? std::vector<std::string>{"colorchecker"} : o->files,
+                                              o->emissive ? nullptr : &warnings);
+            for (const auto& warning : warnings)
+              err << "specshade: warning: " << warning << "; read as reflectances (use --emissive for light sources), "
+                  << "used as given\n";
             const auto colours = calculator.colours(samples);
             const std::string text = o->format == "json" ? to_json(colours, *o, calculator) : to_csv(colours);
             if (o->output.empty()) out << text;

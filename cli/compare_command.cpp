@@ -117,6 +117,7 @@ Command add_compare_command(CLI::App& app) {
       ->capture_default_str();
   return {sub, [o](std::ostream& out, std::ostream& err) {
             const Scene scene = read_scene_file(o->scene);
+            for (const auto& warning : scene.warnings) err << "specshade: warning: " << warning << "\n";
             const SceneComparison c = compare_scene(scene, parse_rgb_lights(o->lights));
             std::error_code ec;
             std::filesystem::create_directories(o->report, ec);

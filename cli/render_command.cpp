@@ -42,6 +42,7 @@ Command add_render_command(CLI::App& app) {
   sub->add_flag("--half", o->half, "Write the EXR as half floats (default: 32-bit float)");
   return {sub, [o](std::ostream& out, std::ostream& err) {
             const Scene scene = read_scene_file(o->scene);
+            for (const auto& warning : scene.warnings) err << "specshade: warning: " << warning << "\n";
             RenderOptions options;
             options.path = parse_evaluation_path(o->path);
             if (!o->spectral_exr.empty() && options.path != EvaluationPath::Spectral)

@@ -5,6 +5,7 @@
 #include "spectral/datasets.hpp"
 #include "spectral/errors.hpp"
 #include "spectral/illuminants.hpp"
+#include "spectral/reflectance_range.hpp"
 #include "spectral/sample_sets.hpp"
 #include "spectral/spectral_file.hpp"
 
@@ -24,13 +25,19 @@ MultiSpectralDistributions load_one(const std::string& source) {
 
 std::vector<std::string> builtin_sample_set_names() { return specshade::builtin_sample_set_names(); }
 
-MultiSpectralDistributions load_samples(const std::vector<std::string>& sources) {
+MultiSpectralDistributions load_samples(const std::vector<std::string>& sources,
+                                        std::vector<std::string>* reflectance_warnings) {
   if (sources.empty()) throw InvalidArgument("no samples given");
-  if (sources.size() == 1) return load_one(sources.front());
+  std::vector<MultiSpectralDistributions> parts;
+  for (const auto& source : sources) {
+    parts.push_back(load_one(source));
+    if (reflectance_warnings != nullptr)
+      if (const std::string range = reflectance_range_warning(parts.back()); !range.empty())
+        reflectance_warnings->push_back(std::string(source).append(": ").append(range));
+  }
+  if (sources.size() == 1) return std::move(parts.front());
   // Several sources: bring all onto the first one's grid only if they share it; otherwise
   // the union is not a common grid, so keep them apart by resampling each to 1 nm.
-  std::vector<MultiSpectralDistributions> parts;
-  for (const auto& source : sources) parts.push_back(load_one(source));
   const auto& grid = parts.front().wavelengths_nm();
   bool common = true;
   for (const auto& part : parts) common = common && part.wavelengths_nm() == grid;

@@ -15,7 +15,10 @@ std::vector<std::string> builtin_sample_set_names();
 
 // The samples of a file (CSV or CGATS, by spectral_file.hpp) or a built-in set. With several
 // sources, each label is prefixed by "<source>:". Throws ParseError / InvalidArgument.
-MultiSpectralDistributions load_samples(const std::vector<std::string>& sources);
+// With reflectance_warnings, the samples are reflectances: a source with values outside
+// [0, 1] adds "SOURCE: values above 1 (max ...)..." (spectral/reflectance_range.hpp).
+MultiSpectralDistributions load_samples(const std::vector<std::string>& sources,
+                                        std::vector<std::string>* reflectance_warnings = nullptr);
 
 // An illuminant by name (illuminants.hpp) or, if name_or_file is an existing file, its column
 // `column` (the only column if empty; a file with several columns then needs one).

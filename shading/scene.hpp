@@ -98,6 +98,9 @@ struct Scene {
   double ambient_scale = 1.0;
   SpectralDistribution background;          // seen where no object is (and behind translucency)
   std::vector<SceneObject> objects;
+  // What the reader accepted but the user should know, e.g. a reflectance above 1, each as
+  // "FILE:LINE: PATH: message" (shading/scene_json.hpp); the commands print them on stderr.
+  std::vector<std::string> warnings;
 };
 
 }  // namespace specshade

@@ -15,6 +15,7 @@
 #include "spectral/datasets.hpp"
 #include "spectral/errors.hpp"
 #include "spectral/illuminants.hpp"
+#include "spectral/reflectance_range.hpp"
 #include "spectral/sample_sets.hpp"
 #include "spectral/spectral_file.hpp"
 
@@ -264,6 +265,14 @@ class SceneReader {
   [[noreturn]] void fail_expected(const Node& at, const std::string& expected) const {
     fail(at, "expected " + expected + ", found " + found(at.json));
   }
+  // A warning located as the errors are: "FILE:LINE: PATH: message".
+  void warn(const Node& at, const std::string& message) {
+    std::string text = source_;
+    if (const std::size_t line = lines_.value_line(at.path); line != 0) text.append(":").append(std::to_string(line));
+    text.append(": ");
+    if (!at.path.is_root()) text.append(at.path.display).append(": ");
+    scene_.warnings.push_back(text.append(message));
+  }
 
   // --- objects and their keys ---------------------------------------------------------------
 
@@ -502,7 +511,7 @@ class SceneReader {
 
   // <material>: {"dataset": ...}, {"file": ...} (each with an optional "column"),
   // {"constant": ...} or {"metal": ...}.
-  Material read_material(const Node& at) const {
+  Material read_material(const Node& at) {
     if (!at.json.is_object())
       fail_expected(at, "a material ({\"dataset\": ...}, {\"file\": ...}, {\"constant\": ...} or {\"metal\": ...})");
     expect_keys(at, {"dataset", "file", "column", "constant", "metal"});
@@ -546,6 +555,10 @@ class SceneReader {
       }
       material.description = "metal " + name;
     }
+    // Measured data may leave [0, 1] (constants cannot, metals' R₀ from n + ik does not).
+    if (key == "dataset" || key == "file")
+      if (const std::string range = reflectance_range_warning(material.reflectance); !range.empty())
+        warn(at, "the reflectance " + material.description + " has " + range + "; it is used as given");
     return material;
   }
 
