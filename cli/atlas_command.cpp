@@ -12,6 +12,7 @@
 
 #include "shading/atomic_write.hpp"
 #include "cli/commands.hpp"
+#include "cli/output_paths.hpp"
 #include "shading/atlas.hpp"
 #include "shading/cosine_lobe_fit.hpp"
 #include "shading/html_report.hpp"
@@ -60,6 +61,8 @@ Command add_atlas_command(CLI::App& app) {
   sub->add_option("--step", o->step_deg, "Angle step in degrees")->check(CLI::Range(0.1, 30.0))->capture_default_str();
   return {sub, [o](std::ostream& out, std::ostream& err) {
             const auto start = std::chrono::steady_clock::now();
+            check_output_directory("--out", o->out);
+            if (!o->json.empty()) check_output_file("--json", o->json);
             std::error_code ec;
             std::filesystem::create_directories(o->out, ec);
             if (!std::filesystem::is_directory(o->out)) throw Error(o->out + ": cannot create the output directory: " + ec.message());

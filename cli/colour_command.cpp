@@ -8,6 +8,7 @@
 
 #include "shading/atomic_write.hpp"
 #include "cli/commands.hpp"
+#include "cli/output_paths.hpp"
 #include "cli/spectral_inputs.hpp"
 #include "spectral/errors.hpp"
 #include "spectral/sample_colours.hpp"
@@ -122,6 +123,7 @@ Command add_colour_command(CLI::App& app) {
                   "Spectral files (CSV: wavelength_nm then one column per sample; CGATS .sp/.ti3) or a built-in set: "
                   "colorchecker, colorchecker-ohta, cri-tcs (default: colorchecker)");
   return {sub, [o](std::ostream& out, std::ostream& err) {
+            if (!o->output.empty()) check_output_file("-o", o->output);
             ColourSettings settings;
             settings.observer = parse_observer(o->observer);
             settings.method = parse_tristimulus_method(o->method);

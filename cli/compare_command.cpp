@@ -9,6 +9,7 @@
 
 #include "shading/atomic_write.hpp"
 #include "cli/commands.hpp"
+#include "cli/output_paths.hpp"
 #include "shading/comparison.hpp"
 #include "shading/figure_sheets.hpp"
 #include "shading/heat_map.hpp"
@@ -118,6 +119,8 @@ Command add_compare_command(CLI::App& app) {
   return {sub, [o](std::ostream& out, std::ostream& err) {
             const Scene scene = read_scene_file(o->scene);
             for (const auto& warning : scene.warnings) err << "specshade: warning: " << warning << "\n";
+            check_output_directory("--report", o->report);
+            if (!o->json.empty()) check_output_file("--json", o->json);
             const SceneComparison c = compare_scene(scene, parse_rgb_lights(o->lights));
             std::error_code ec;
             std::filesystem::create_directories(o->report, ec);

@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/output_chromaticities.hpp"
+#include "cli/output_paths.hpp"
 #include "shading/exr_io.hpp"
 #include "shading/figure_sheets.hpp"
 #include "shading/png_io.hpp"
@@ -39,6 +40,7 @@ Command add_figures_command(CLI::App& app) {
   sub->add_option("--only", o->only, "Only these figures (fig05 ... fig13)");
   return {sub, [o](std::ostream& out, std::ostream& err) {
             namespace fs = std::filesystem;
+            check_output_directory("--out", o->out);
             std::error_code ec;
             fs::create_directories(o->out, ec);
             if (ec || !fs::is_directory(o->out)) throw Error(o->out + ": cannot create the output directory: " + ec.message());

@@ -4,6 +4,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/output_chromaticities.hpp"
+#include "cli/output_paths.hpp"
 #include "shading/exr_io.hpp"
 #include "shading/figure_sheets.hpp"
 #include "shading/png_io.hpp"
@@ -48,6 +49,9 @@ Command add_render_command(CLI::App& app) {
             if (!o->spectral_exr.empty() && options.path != EvaluationPath::Spectral)
               throw InvalidArgument("--spectral-exr needs --path spectral");
             options.keep_spectrum = !o->spectral_exr.empty();
+            check_output_file("-o", o->output);
+            if (!o->png.empty()) check_output_file("--png", o->png);
+            if (!o->spectral_exr.empty()) check_output_file("--spectral-exr", o->spectral_exr);
             const auto start = std::chrono::steady_clock::now();
             const Render r = render(scene, options);
             const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

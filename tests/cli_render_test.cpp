@@ -2,9 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <sstream>
 
-#include "cli/commands.hpp"
+#include "cli_run.hpp"
 #include "shading/exr_io.hpp"
 #include "shading/png_io.hpp"
 #include "spectral/colour_space.hpp"
@@ -13,13 +12,9 @@ namespace specshade::cli {
 namespace {
 
 int run_cli(std::vector<std::string> args, std::string* err_text = nullptr) {
-  args.insert(args.begin(), "specshade");
-  std::vector<const char*> argv;
-  for (const auto& a : args) argv.push_back(a.c_str());
-  std::ostringstream out, err;
-  const int status = run(static_cast<int>(argv.size()), argv.data(), out, err);
-  if (err_text) *err_text = err.str();
-  return status;
+  const auto r = test_support::run_cli(std::move(args));
+  if (err_text) *err_text = r.err;
+  return r.status;
 }
 
 class CliRender : public ::testing::Test {
