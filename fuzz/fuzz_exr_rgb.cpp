@@ -8,7 +8,6 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  if (specshade_fuzz::declares_oversized_attribute(data, size)) return -1;
   const std::string& path = specshade_fuzz::write_input_file(data, size);
   specshade_fuzz::run_parser([&] { (void)specshade::read_exr_rgb(path); });
   return 0;
