@@ -158,7 +158,7 @@ void read_attribute_value(FileReader& file, PartHeader& part, const std::string&
     for (;;) {
       if (file.name("a channel name in attribute '" + name + "'").empty()) break;
       file.skip(16, what);  // pixel type, pLinear, 3 reserved bytes, x and y sampling
-      ++part.channel_count;
+      if (name == "channels") ++part.channel_count;  // a second list adds to the first, as in OpenEXR
     }
   } else if (type == "preview") {  // allocated at 4 * width * height
     const std::uint64_t w = file.uint32(what), h = file.uint32(what);
