@@ -5,6 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/output_chromaticities.hpp"
+#include "cli/output_paths.hpp"
 #include "shading/exr_io.hpp"
 #include "shading/figure_sheets.hpp"
 #include "shading/png_io.hpp"
@@ -52,6 +53,7 @@ Command add_render_command(CLI::App& app) {
   sub->add_flag("--half", o->half, "Write the EXR as half floats (default: 32-bit float)");
   return {sub, [o](std::ostream& out, std::ostream& err) {
             const Scene scene = read_scene_file(o->scene);
+            for (const auto& warning : scene.warnings) err << "specshade: warning: " << warning << "\n";
             RenderOptions options;
             options.path = o->path == "auto" ? automatic_path(scene) : parse_evaluation_path(o->path);
             options.delta_E00_tolerance = o->tolerance;
@@ -63,6 +65,9 @@ Command add_render_command(CLI::App& app) {
             if (!o->spectral_exr.empty() && options.path != EvaluationPath::Spectral)
               throw InvalidArgument("--spectral-exr needs --path spectral");
             options.keep_spectrum = !o->spectral_exr.empty();
+            check_output_file("-o", o->output);
+            if (!o->png.empty()) check_output_file("--png", o->png);
+            if (!o->spectral_exr.empty()) check_output_file("--spectral-exr", o->spectral_exr);
             const auto start = std::chrono::steady_clock::now();
             const Render r = render(scene, options);
             const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
