@@ -17,6 +17,7 @@
 #include <random>
 
 #include "cli/commands.hpp"
+#include "cli/output_paths.hpp"
 #include "shading/atomic_write.hpp"
 #include "shading/colorchecker_methods.hpp"
 #include "shading/html_report.hpp"
@@ -191,12 +192,8 @@ Command add_bench_command(CLI::App& app) {
   sub->add_option("--threads", o->threads, "Render threads (0: all cores)")->check(CLI::Range(0, 256))->capture_default_str();
   return {sub, [o](std::ostream& out, std::ostream& err) {
             auto has = [&](const char* s) { return std::find(o->sections.begin(), o->sections.end(), s) != o->sections.end(); };
-            if (!o->report.empty()) {
-              std::error_code ec;
-              std::filesystem::create_directories(o->report, ec);
-              if (!std::filesystem::is_directory(o->report))
-                throw Error(o->report + ": cannot create the report directory: " + ec.message());
-            }
+            if (!o->json.empty()) check_output_file("--json", o->json);
+            if (!o->report.empty()) check_output_directory("--report", o->report);
             std::vector<Scene> scenes;  // read first: a bad file fails before anything is timed
             for (const std::string& path : o->scenes) scenes.push_back(read_scene_file(path));
             SceneMethodSettings settings;
@@ -291,6 +288,10 @@ Command add_bench_command(CLI::App& app) {
               err << "specshade bench: wrote " << o->json << "\n";
             }
             if (!o->report.empty()) {
+              std::error_code ec;
+              std::filesystem::create_directories(o->report, ec);
+              if (!std::filesystem::is_directory(o->report))
+                throw Error("--report: " + o->report + ": cannot create the directory: " + ec.message());
               const std::string path = (std::filesystem::path(o->report) / "index.html").string();
               report.write(path);
               err << "specshade bench: wrote " << path << "\n";

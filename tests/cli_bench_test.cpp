@@ -94,6 +94,9 @@ TEST_F(CliBench, BadSceneFailsBeforeTimingAndWritesNothing) {
   EXPECT_EQ(run_bench_cli({"bench", "--scene", path("missing.json"), "--json", path("x.json")}, &out, &err), 1);
   EXPECT_NE(err.find("missing.json"), std::string::npos) << err;
   EXPECT_FALSE(std::filesystem::exists(path("x.json")));
+  EXPECT_EQ(run_bench_cli({"bench", "--sections", "batch", "--json", path("no/such/dir/x.json")}, &out, &err), 1);
+  EXPECT_NE(err.find("--json"), std::string::npos) << err;
+  EXPECT_EQ(out.find("Batch"), std::string::npos);  // failed before anything was timed
   EXPECT_EQ(run_bench_cli({"bench", "--sections", "nonsense"}, &out, &err), 2);
   EXPECT_EQ(run_bench_cli({"bench", "--repeats", "0"}, &out, &err), 2);
 }
