@@ -1,0 +1,44 @@
+// The renderer's paths on the paper scenes of data/scenes/ at their own size (512 × 320):
+// the RGB shortcut, the exact path and the spectral brute force at 5 and 1 nm. Time per
+// pixel is in the `ns_per_pixel` counter; their ratio is what `specshade bench` reports as
+// exact ÷ RGB.
+//
+//   build/bench/specshade_bench --benchmark_filter=Render --benchmark_counters_tabular=true
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <string>
+
+#include "shading/renderer.hpp"
+#include "shading/scene_json.hpp"
+
+namespace specshade {
+namespace {
+
+const char* const kScenes[] = {"paper_metals_under_D65_and_A.json", "paper_translucency_under_F11.json",
+                               "paper_colours_under_A.json"};
+
+void BM_Render(benchmark::State& state, EvaluationPath path, double interval_nm) {
+  Scene scene = read_scene_file(std::string(SPECSHADE_SOURCE_DIR) + "/data/scenes/" + kScenes[state.range(0)]);
+  if (interval_nm > 0) scene.wavelengths.interval_nm = interval_nm;
+  RenderOptions options;
+  options.path = path;
+  double seconds = 0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    Render r = render(scene, options);
+    benchmark::DoNotOptimize(r.cie_rgb.data());
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  state.SetLabel(kScenes[state.range(0)]);
+  const double pixels = static_cast<double>(scene.width) * scene.height;
+  state.counters["ns_per_pixel"] = seconds * 1e9 / (static_cast<double>(state.iterations()) * pixels);
+}
+
+BENCHMARK_CAPTURE(BM_Render, rgb, EvaluationPath::RGBShortcut, 0.0)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Render, exact, EvaluationPath::Exact, 0.0)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Render, spectral_5nm, EvaluationPath::Spectral, 5.0)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Render, spectral_1nm, EvaluationPath::Spectral, 1.0)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace specshade
