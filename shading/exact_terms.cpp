@@ -43,7 +43,7 @@ ExactTerms::ExactTerms(const Scene& scene, const PreparedScene& p, const RenderP
   for (FilterMask m : masks) {
     ExactMaskTerms t;
     t.mask = m;
-    Spectrum T = p.grid.constant(1.0);  // eq. of PAPER.md §5: the light behind times T(λ) per filter
+    Spectrum T = p.grid.constant(1.0);  // PAPER.md §5: light from behind a filter times its T(λ)
     for (std::size_t i = 0; i < scene.objects.size(); ++i)
       if (plan.filter_bit[i] >= 0 && (m >> plan.filter_bit[i] & 1)) T *= p.objects[i].transmission_spectral;
     t.white = p.grid.integrate(p.white_spectrum * T);
