@@ -18,6 +18,7 @@
 #include "shading/prepared_scene.hpp"
 #include "shading/ray_hits.hpp"
 #include "shading/render_plan.hpp"
+#include "shading/shade.hpp"
 #include "spectral/pcg32.hpp"
 
 namespace specshade {
@@ -39,6 +40,7 @@ class HeroBandSampler {
 
   const PreparedScene& full_;
   PreparedScene sample_;  // the scene on the four sampled wavelengths
+  ShadeScratch<Spectrum> scratch_;
 };
 
 }  // namespace specshade

@@ -1,6 +1,7 @@
 #include "shading/renderer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -15,45 +16,35 @@
 #include "shading/ray_hits.hpp"
 #include "shading/render_plan.hpp"
 #include "shading/shade.hpp"
+#include "spectral/enum_names.hpp"
 #include "spectral/errors.hpp"
 
 namespace specshade {
 
+namespace {
+
+constexpr std::array kEvaluationPathNames{EnumName<EvaluationPath>{EvaluationPath::Spectral, "spectral"},
+                                          EnumName<EvaluationPath>{EvaluationPath::RGBShortcut, "rgb"},
+                                          EnumName<EvaluationPath>{EvaluationPath::Exact, "exact"}};
+constexpr std::array kRGBLightsNames{EnumName<RGBLights>{RGBLights::Actual, "actual"},
+                                     EnumName<RGBLights>{RGBLights::Main, "main"},
+                                     EnumName<RGBLights>{RGBLights::White, "white"}};
+
+}  // namespace
+
 EvaluationPath parse_evaluation_path(std::string_view name) {
-  if (name == "spectral") return EvaluationPath::Spectral;
-  if (name == "rgb") return EvaluationPath::RGBShortcut;
-  if (name == "exact") return EvaluationPath::Exact;
-  throw InvalidArgument("unknown evaluation path '" + std::string(name) + "' (expected spectral, rgb or exact)");
+  return parse_enum(name, kEvaluationPathNames, "evaluation path");
 }
 
-std::string to_string(EvaluationPath path) {
-  switch (path) {
-    case EvaluationPath::Spectral: return "spectral";
-    case EvaluationPath::RGBShortcut: return "rgb";
-    case EvaluationPath::Exact: return "exact";
-  }
-  return "?";
-}
+std::string to_string(EvaluationPath path) { return enum_name(path, kEvaluationPathNames); }
 
 EvaluationPath automatic_path(const Scene& scene) {
   return scene_approximations(scene, RGBLights::Actual).empty() ? EvaluationPath::RGBShortcut : EvaluationPath::Exact;
 }
 
-RGBLights parse_rgb_lights(std::string_view name) {
-  if (name == "actual") return RGBLights::Actual;
-  if (name == "main") return RGBLights::Main;
-  if (name == "white") return RGBLights::White;
-  throw InvalidArgument("unknown RGB light assumption '" + std::string(name) + "' (expected actual, main or white)");
-}
+RGBLights parse_rgb_lights(std::string_view name) { return parse_enum(name, kRGBLightsNames, "RGB light assumption"); }
 
-std::string to_string(RGBLights lights) {
-  switch (lights) {
-    case RGBLights::Actual: return "actual";
-    case RGBLights::Main: return "main";
-    case RGBLights::White: return "white";
-  }
-  return "?";
-}
+std::string to_string(RGBLights lights) { return enum_name(lights, kRGBLightsNames); }
 
 namespace {
 
@@ -117,6 +108,8 @@ Render render(const Scene& scene, const RenderOptions& options) {
 
   auto render_rows = [&](int first_row, int step) {
     std::vector<Hit> hits;
+    ShadeScratch<RGB> rgb_scratch;
+    ShadeScratch<Spectrum> spectrum_scratch;
     std::optional<HeroBandSampler> hero;
     if (sampling == SpectralSampling::HeroWavelength) hero.emplace(p);
     for (int y = first_row; y < scene.height; y += step) {
@@ -132,20 +125,20 @@ Render render(const Scene& scene, const RenderOptions& options) {
               pixel[static_cast<std::size_t>(i)] = static_cast<float>(p.background_spectrum(i));
           }
         } else if (exact) {
-          rgb = shade(ExactPath{*exact_terms, plan, &exact_terms->mask_terms(0)}, p, plan, hits, 0);
+          rgb = shade(ExactPath{*exact_terms, plan, &exact_terms->mask_terms(0)}, p, plan, hits, 0, rgb_scratch);
         } else if (!spectral) {
-          rgb = shade(RGBPath{p}, p, plan, hits, 0);
+          rgb = shade(RGBPath{p}, p, plan, hits, 0, rgb_scratch);
         } else if (hero) {
           const std::uint64_t pixel_index = static_cast<std::uint64_t>(y) * static_cast<std::uint64_t>(scene.width) +
                                             static_cast<std::uint64_t>(x);
           Pcg32 rng(options.seed, pixel_index);  // one stream per pixel: independent of the threads
           rgb = hero->pixel(plan, hits, options.hero_samples, rng);
         } else if (basis) {
-          Spectrum sigma = shade(LinearBasisPath{*basis}, p, plan, hits, 0);
+          Spectrum sigma = shade(LinearBasisPath{*basis}, p, plan, hits, 0, spectrum_scratch);
           make_finite(sigma);
           rgb = (basis->to_CIE_RGB * sigma.matrix()).array();
         } else {
-          Spectrum S = shade(SpectralPath{p}, p, plan, hits, 0);
+          Spectrum S = shade(SpectralPath{p}, p, plan, hits, 0, spectrum_scratch);
           make_finite(S);
           rgb = p.grid.integrate(S);
           if (out.spectrum) {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <span>
 #include <vector>
 
@@ -15,11 +16,27 @@
 
 namespace specshade {
 
+// The lit terms shade() builds, kept from pixel to pixel: one list per depth along the ray
+// (a translucent object's list stays in use while the objects behind it are shaded), so once
+// the lists have grown no pixel allocates, and spectra are assigned into storage of their
+// size. One per thread.
+template <class Value>
+class ShadeScratch {
+ public:
+  std::vector<LitTerm<Value>>& lights_at(std::size_t depth) {
+    while (per_depth_.size() <= depth) per_depth_.emplace_back();  // a deque: earlier lists stay put
+    return per_depth_[depth];
+  }
+
+ private:
+  std::deque<std::vector<LitTerm<Value>>> per_depth_;
+};
+
 // The value seen along hits[index...]: the background past the last hit. Only the lights the
 // plan found active for an object are evaluated (the others add exactly 0).
 template <class Path>
 typename Path::Value shade(const Path& path, const PreparedScene& p, const RenderPlan& plan, const std::vector<Hit>& hits,
-                           std::size_t index) {
+                           std::size_t index, ShadeScratch<typename Path::Value>& scratch) {
   using Value = typename Path::Value;
   if (index >= hits.size()) return path.background();
   const Hit& hit = hits[index];
@@ -28,17 +45,21 @@ typename Path::Value shade(const Path& path, const PreparedScene& p, const Rende
   const ObjectTerms<Value>& t = path.terms(i);
   const std::vector<std::size_t>& active = plan.objects[i].active_lights;  // the others add 0
   const Eigen::Vector3d V(0, 0, 1);
-  std::vector<LitTerm<Value>> lights;
-  lights.reserve(active.size());
-  for (std::size_t e : active)
-    lights.push_back({t.object_light[e], t.light[e], p.light_weights[e],
-                      ShadingGeometry::from_directions(hit.normal, p.light_directions[e], V)});
+  std::vector<LitTerm<Value>>& lights = scratch.lights_at(index);
+  lights.resize(active.size());
+  for (std::size_t k = 0; k < active.size(); ++k) {
+    const std::size_t e = active[k];
+    lights[k].object = t.object_light[e];
+    lights[k].light = t.light[e];
+    lights[k].weight = p.light_weights[e];
+    lights[k].geometry = ShadingGeometry::from_directions(hit.normal, p.light_directions[e], V);
+  }
   const std::span<const LitTerm<Value>> span(lights);
   switch (model.kind) {
     case ModelKind::Phong: return phong<Value>(t.ambient_object, span, model.phong);
     case ModelKind::PhongWhiteHighlight: return phong_white_highlight<Value>(t.ambient_object, span, path.white(), model.phong);
     case ModelKind::Translucent: {
-      Value behind = shade(path.behind(i), p, plan, hits, index + 1);
+      Value behind = shade(path.behind(i), p, plan, hits, index + 1, scratch);
       if (model.translucency.filter) path.filter(behind, i);
       const double cos_view = std::clamp(hit.normal.dot(V), 0.0, 1.0);
       return translucent<Value>(behind, t.ambient_object, span, path.white(), cos_view, model.translucency);
