@@ -1,5 +1,6 @@
 #include "shading/display.hpp"
 
+#include <array>
 #include <OpenColorIO/OpenColorIO.h>
 
 #include <Eigen/Core>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "spectral/colour_space.hpp"
+#include "spectral/enum_names.hpp"
 #include "spectral/errors.hpp"
 
 namespace OCIO = OCIO_NAMESPACE;
@@ -87,19 +89,16 @@ std::uint8_t to_8bit(float v) {
 
 }  // namespace
 
-DisplayMode parse_display_mode(std::string_view name) {
-  if (name == "paper") return DisplayMode::Paper;
-  if (name == "colorimetric") return DisplayMode::Colorimetric;
-  throw InvalidArgument("display mode \"" + std::string(name) + "\" is not one of: paper, colorimetric");
-}
+namespace {
 
-std::string to_string(DisplayMode mode) {
-  switch (mode) {
-    case DisplayMode::Paper: return "paper";
-    case DisplayMode::Colorimetric: return "colorimetric";
-  }
-  throw InvalidArgument("to_string: invalid DisplayMode " + std::to_string(static_cast<int>(mode)));
-}
+constexpr std::array kDisplayModeNames{EnumName<DisplayMode>{DisplayMode::Paper, "paper"},
+                                       EnumName<DisplayMode>{DisplayMode::Colorimetric, "colorimetric"}};
+
+}  // namespace
+
+DisplayMode parse_display_mode(std::string_view name) { return parse_enum(name, kDisplayModeNames, "display mode"); }
+
+std::string to_string(DisplayMode mode) { return enum_name(mode, kDisplayModeNames); }
 
 QuantisedImage display_paper(std::span<const Eigen::Array3d> normalised_CIE_RGB, int width, int height, int levels) {
   if (levels < 2 || levels > 65536)

@@ -1,10 +1,12 @@
 #include "shading/fresnel.hpp"
 
+#include <array>
 #include <algorithm>
 #include <cmath>
 #include <complex>
 
 #include "shading/geometry.hpp"
+#include "spectral/enum_names.hpp"
 #include "spectral/errors.hpp"
 
 namespace specshade {
@@ -93,24 +95,18 @@ double fresnel_schlick(double cos_theta, double F0_in) {
   return clamp_unit(F0 + (1.0 - F0) * m2 * m2 * m);  // Schlick 1994
 }
 
-FresnelModel parse_fresnel_model(std::string_view name) {
-  if (name == "normal-incidence") return FresnelModel::NormalIncidence;
-  if (name == "eq19") return FresnelModel::CookTorranceFromR;
-  if (name == "conductor") return FresnelModel::ExactConductor;
-  if (name == "schlick") return FresnelModel::Schlick;
-  throw InvalidArgument("unknown Fresnel model '" + std::string(name) +
-                        "' (expected normal-incidence, eq19, conductor or schlick)");
-}
+namespace {
 
-std::string to_string(FresnelModel model) {
-  switch (model) {
-    case FresnelModel::NormalIncidence: return "normal-incidence";
-    case FresnelModel::CookTorranceFromR: return "eq19";
-    case FresnelModel::ExactConductor: return "conductor";
-    case FresnelModel::Schlick: return "schlick";
-  }
-  throw InvalidArgument("unknown FresnelModel " + std::to_string(static_cast<int>(model)));
-}
+constexpr std::array kFresnelModelNames{EnumName<FresnelModel>{FresnelModel::NormalIncidence, "normal-incidence"},
+                                        EnumName<FresnelModel>{FresnelModel::CookTorranceFromR, "eq19"},
+                                        EnumName<FresnelModel>{FresnelModel::ExactConductor, "conductor"},
+                                        EnumName<FresnelModel>{FresnelModel::Schlick, "schlick"}};
+
+}  // namespace
+
+FresnelModel parse_fresnel_model(std::string_view name) { return parse_enum(name, kFresnelModelNames, "Fresnel model"); }
+
+std::string to_string(FresnelModel model) { return enum_name(model, kFresnelModelNames); }
 
 double fresnel(FresnelModel model, double cos_theta, double n, double k) {
   switch (model) {

@@ -1,19 +1,27 @@
 #include "spectral/cmfs.hpp"
 
+#include <array>
+
 #include "spectral/datasets.hpp"
+#include "spectral/enum_names.hpp"
 #include "spectral/errors.hpp"
 
 namespace specshade {
 
-Observer parse_observer(std::string_view name) {
-  if (name == "cie1931-2" || name == "2" || name == "cie1931") return Observer::CIE1931_2deg;
-  if (name == "cie1964-10" || name == "10" || name == "cie1964") return Observer::CIE1964_10deg;
-  throw InvalidArgument("unknown observer '" + std::string(name) + "' (expected cie1931-2 or cie1964-10)");
-}
+namespace {
 
-std::string to_string(Observer observer) {
-  return observer == Observer::CIE1931_2deg ? "cie1931-2" : "cie1964-10";
-}
+constexpr std::array kObserverNames{EnumName<Observer>{Observer::CIE1931_2deg, "cie1931-2"},
+                                    EnumName<Observer>{Observer::CIE1931_2deg, "2"},
+                                    EnumName<Observer>{Observer::CIE1931_2deg, "cie1931"},
+                                    EnumName<Observer>{Observer::CIE1964_10deg, "cie1964-10"},
+                                    EnumName<Observer>{Observer::CIE1964_10deg, "10"},
+                                    EnumName<Observer>{Observer::CIE1964_10deg, "cie1964"}};
+
+}  // namespace
+
+Observer parse_observer(std::string_view name) { return parse_enum(name, kObserverNames, "observer"); }
+
+std::string to_string(Observer observer) { return enum_name(observer, kObserverNames); }
 
 const MultiSpectralDistributions& cmfs_XYZ(Observer observer) {
   return observer == Observer::CIE1931_2deg ? dataset("cmfs/cie1931_xyz_2deg.csv").distributions

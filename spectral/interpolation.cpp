@@ -4,35 +4,30 @@
 #include <array>
 #include <cmath>
 
+#include "spectral/enum_names.hpp"
 #include "spectral/errors.hpp"
 
 namespace specshade {
 
-Interpolation parse_interpolation(std::string_view name) {
-  if (name == "auto") return Interpolation::Auto;
-  if (name == "sprague") return Interpolation::Sprague;
-  if (name == "cubic-spline" || name == "spline") return Interpolation::CubicSpline;
-  if (name == "linear") return Interpolation::Linear;
-  throw InvalidArgument("unknown interpolation '" + std::string(name) + "' (expected auto, sprague, cubic-spline or linear)");
-}
+namespace {
 
-Extrapolation parse_extrapolation(std::string_view name) {
-  if (name == "constant") return Extrapolation::Constant;
-  if (name == "zero") return Extrapolation::Zero;
-  throw InvalidArgument("unknown extrapolation '" + std::string(name) + "' (expected constant or zero)");
-}
+constexpr std::array kInterpolationNames{EnumName<Interpolation>{Interpolation::Auto, "auto"},
+                                         EnumName<Interpolation>{Interpolation::Sprague, "sprague"},
+                                         EnumName<Interpolation>{Interpolation::CubicSpline, "cubic-spline"},
+                                         EnumName<Interpolation>{Interpolation::CubicSpline, "spline"},
+                                         EnumName<Interpolation>{Interpolation::Linear, "linear"}};
+constexpr std::array kExtrapolationNames{EnumName<Extrapolation>{Extrapolation::Constant, "constant"},
+                                         EnumName<Extrapolation>{Extrapolation::Zero, "zero"}};
 
-std::string to_string(Interpolation method) {
-  switch (method) {
-    case Interpolation::Auto: return "auto";
-    case Interpolation::Sprague: return "sprague";
-    case Interpolation::CubicSpline: return "cubic-spline";
-    case Interpolation::Linear: return "linear";
-  }
-  return "?";
-}
+}  // namespace
 
-std::string to_string(Extrapolation method) { return method == Extrapolation::Constant ? "constant" : "zero"; }
+Interpolation parse_interpolation(std::string_view name) { return parse_enum(name, kInterpolationNames, "interpolation"); }
+
+Extrapolation parse_extrapolation(std::string_view name) { return parse_enum(name, kExtrapolationNames, "extrapolation"); }
+
+std::string to_string(Interpolation method) { return enum_name(method, kInterpolationNames); }
+
+std::string to_string(Extrapolation method) { return enum_name(method, kExtrapolationNames); }
 
 bool is_uniform_grid(std::span<const double> x) {
   if (x.size() < 3) return true;

@@ -1,10 +1,12 @@
 #include "spectral/tristimulus.hpp"
 
+#include <array>
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "spectral/astm_e2022.hpp"
+#include "spectral/enum_names.hpp"
 #include "spectral/errors.hpp"
 #include "spectral/interpolation.hpp"
 
@@ -101,15 +103,18 @@ void check_weights(const TristimulusWeights& weights) {
 
 }  // namespace
 
+namespace {
+
+constexpr std::array kTristimulusMethodNames{EnumName<TristimulusMethod>{TristimulusMethod::Integration, "integration"},
+                                             EnumName<TristimulusMethod>{TristimulusMethod::ASTME308, "astm-e308"}};
+
+}  // namespace
+
 TristimulusMethod parse_tristimulus_method(std::string_view name) {
-  if (name == "integration") return TristimulusMethod::Integration;
-  if (name == "astm-e308") return TristimulusMethod::ASTME308;
-  throw InvalidArgument("unknown tristimulus method '" + std::string(name) + "' (expected integration or astm-e308)");
+  return parse_enum(name, kTristimulusMethodNames, "tristimulus method");
 }
 
-std::string to_string(TristimulusMethod method) {
-  return method == TristimulusMethod::Integration ? "integration" : "astm-e308";
-}
+std::string to_string(TristimulusMethod method) { return enum_name(method, kTristimulusMethodNames); }
 
 TristimulusWeights tristimulus_weights(const MultiSpectralDistributions& cmfs, const Eigen::RowVector3d& luminance,
                                        const SpectralDistribution* illuminant, TristimulusMethod method,
