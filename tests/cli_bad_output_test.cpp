@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "cli_run.hpp"
+#include "temporary_directory.hpp"
 
 namespace specshade::cli {
 namespace {
@@ -46,11 +47,6 @@ std::map<std::string, std::string> snapshot(const fs::path& root) {
 class CliBadOutput : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("specshade_cli_bad_output_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-            "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     // Earlier outputs that a failed run must leave alone, a file where a directory is
     // expected, and a small scene.
     for (const char* name : {"earlier.csv", "earlier.exr", "earlier.png", "earlier.json"})
@@ -58,10 +54,9 @@ class CliBadOutput : public ::testing::Test {
     scene_ = write_scene("scene.json", 16, 10);
   }
   void TearDown() override {
-    if (fs::exists(dir_ / "ro")) fs::permissions(dir_ / "ro", fs::perms::owner_all);
-    fs::remove_all(dir_);
+    if (fs::exists(dir_.root() / "ro")) fs::permissions(dir_.root() / "ro", fs::perms::owner_all);  // to be removed
   }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string path(const std::string& name) const { return dir_.file(name); }
 
   std::string write_scene(const std::string& name, long long width, long long height) const {
     std::ofstream(path(name)) << "{\n  \"image\": {\"width\": " << width << ", \"height\": " << height
@@ -74,9 +69,9 @@ class CliBadOutput : public ::testing::Test {
   // which may write anyway.
   bool make_read_only_directory() const {
     if (::geteuid() == 0) return false;
-    fs::create_directories(dir_ / "ro");
-    std::ofstream((dir_ / "ro" / "earlier.csv").string()) << "earlier\n";
-    fs::permissions(dir_ / "ro", fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
+    fs::create_directories(dir_.root() / "ro");
+    std::ofstream((dir_.root() / "ro" / "earlier.csv").string()) << "earlier\n";
+    fs::permissions(dir_.root() / "ro", fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
                                      fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
     return true;
   }
@@ -88,7 +83,7 @@ class CliBadOutput : public ::testing::Test {
       std::string line;
       for (const auto& a : c.args) line.append(line.empty() ? "" : " ").append(a);
       SCOPED_TRACE(line);
-      const auto before = snapshot(dir_);
+      const auto before = snapshot(dir_.root());
       const auto r = run_cli(c.args);
       bool ok = r.status == c.status;
       EXPECT_EQ(r.status, c.status) << r.err;
@@ -97,7 +92,7 @@ class CliBadOutput : public ::testing::Test {
         EXPECT_TRUE(found) << "stderr lacks \"" << fragment << "\": " << r.err;
         ok = ok && found;
       }
-      const bool unchanged = snapshot(dir_) == before;
+      const bool unchanged = snapshot(dir_.root()) == before;
       EXPECT_TRUE(unchanged) << "the run left files behind or changed them";
       ok = ok && unchanged && r.out.empty();
       EXPECT_TRUE(r.out.empty()) << r.out;
@@ -113,7 +108,7 @@ class CliBadOutput : public ::testing::Test {
               << " exited non-zero with a clear message and left no file behind\n";
   }
 
-  fs::path dir_;
+  test_support::TemporaryDirectory dir_;
   std::string scene_;
   static inline std::size_t tried_ = 0, clear_ = 0;
 };
@@ -122,7 +117,7 @@ TEST_F(CliBadOutput, Colour) {
   expect_clean_failures({
       {{"colour", "-o", path("missing/out.csv")}, 1, {"-o: " + path("missing/out.csv"), "directory", "does not exist"}},
       {{"colour", "-o", path("earlier.csv/out.csv")}, 1, {"-o: ", "earlier.csv' is not a directory"}},
-      {{"colour", "-o", dir_.string()}, 1, {"-o: " + dir_.string(), "it is a directory; expected a file name"}},
+      {{"colour", "-o", dir_.root().string()}, 1, {"-o: " + dir_.root().string(), "it is a directory; expected a file name"}},
       {{"colour", "-o"}, 2, {"--output: 1 required TEXT missing"}},
       // A failure after the check (an unknown illuminant) leaves the earlier file too.
       {{"colour", "--illuminant", "D65x", "-o", path("earlier.csv")}, 1, {"unknown illuminant 'D65x'"}},
@@ -146,7 +141,7 @@ TEST_F(CliBadOutput, Render) {
        {"--png: " + path("missing/out.png"), "does not exist"}},
       {{"render", scene_, "-o", path("earlier.exr"), "--spectral-exr", path("missing/s.exr")}, 1,
        {"--spectral-exr: " + path("missing/s.exr"), "does not exist"}},
-      {{"render", scene_, "-o", path("earlier.exr"), "--png", dir_.string()}, 1, {"--png: ", "it is a directory"}},
+      {{"render", scene_, "-o", path("earlier.exr"), "--png", dir_.root().string()}, 1, {"--png: ", "it is a directory"}},
       {{"render", huge, "-o", path("earlier.exr")}, 1, {huge + ":2: image.width: expected an integer in 1..16384, found 1000000"}},
       {{"render", zero, "-o", path("earlier.exr")}, 1, {zero + ":2: image.width: expected an integer in 1..16384, found 0"}},
       {{"render", square, "-o", path("earlier.exr")}, 1, {square + ":2: image: width * height = 268435456 pixels; at most 2^26"}},
@@ -171,7 +166,7 @@ TEST_F(CliBadOutput, Compare) {
       // --json is checked before rendering: no report directory appears.
       {{"compare", scene_, "--report", path("report"), "--json", path("missing/m.json")}, 1,
        {"--json: " + path("missing/m.json"), "does not exist"}},
-      {{"compare", scene_, "--report", path("report"), "--json", dir_.string()}, 1, {"--json: ", "it is a directory"}},
+      {{"compare", scene_, "--report", path("report"), "--json", dir_.root().string()}, 1, {"--json: ", "it is a directory"}},
       {{"compare", huge, "--report", path("report")}, 1, {huge + ":2: image.width: expected an integer in 1..16384"}},
       {{"compare", scene_}, 2, {"--report is required"}},
       {{"compare", scene_, "--report", path("report"), "--lights", "infrared"}, 2, {"--lights"}},

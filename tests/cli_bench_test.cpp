@@ -9,6 +9,7 @@
 
 #include "cli/commands.hpp"
 #include "shading/exr_io.hpp"
+#include "temporary_directory.hpp"
 
 namespace specshade::cli {
 namespace {
@@ -28,14 +29,8 @@ std::string scene_file(const char* name) { return std::string(SPECSHADE_SOURCE_D
 
 class CliBench : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("specshade_cli_bench_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  std::filesystem::path dir_;
+  std::string path(const std::string& name) const { return dir_.file(name); }
+  test_support::TemporaryDirectory dir_;
 };
 
 TEST_F(CliBench, ScenesAndFiguresTablesWithPicks) {

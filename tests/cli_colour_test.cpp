@@ -3,9 +3,11 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "cli_run.hpp"
+#include "temporary_directory.hpp"
 
 namespace specshade::cli {
 namespace {
@@ -69,16 +71,14 @@ TEST(CliColour, EmissiveNormalisesToY100) {
 TEST(CliColour, CIERGBFlagsNegativeLobesInsteadOfClipping) {
   // The CIE RGB system cannot show a 500 nm band without a negative red (r̄ < 0 there); the
   // ColorChecker's neutrals come along for the R = G = B check.
-  const auto dir = std::filesystem::temp_directory_path() / "specshade_cli_cie_rgb_test";
-  std::filesystem::create_directories(dir);
-  const std::string band = (dir / "band.csv").string();
+  const test_support::TemporaryDirectory dir;
+  const std::string band = dir.file("band.csv");
   {
     std::ofstream f(band);
     f << "wavelength_nm,band_500\n";
     for (int w = 380; w <= 780; w += 5) f << w << "," << (w >= 490 && w <= 510 ? 1 : 0) << "\n";
   }
   const auto r = run_cli({"colour", "--space", "cie-rgb", "--illuminant", "E", "--method", "integration", "colorchecker", band});
-  std::filesystem::remove_all(dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto rows = parse_csv(r.out);
   ASSERT_EQ(rows.size(), 26u);
@@ -133,9 +133,8 @@ TEST(CliColour, ErrorsNameTheProblemAndExitNonZero) {
 }
 
 TEST(CliColour, OutputFileIsWrittenAtomicallyAndKeptOnFailure) {
-  const auto dir = std::filesystem::temp_directory_path() / "specshade_cli_colour_test";
-  std::filesystem::create_directories(dir);
-  const std::string path = (dir / "out.csv").string();
+  const test_support::TemporaryDirectory dir;
+  const std::string path = dir.file("out.csv");
   ASSERT_EQ(run_cli({"colour", "-o", path}).status, 0);
   std::ifstream first(path);
   const std::string before((std::istreambuf_iterator<char>(first)), {});
@@ -144,9 +143,7 @@ TEST(CliColour, OutputFileIsWrittenAtomicallyAndKeptOnFailure) {
   EXPECT_EQ(run_cli({"colour", "--illuminant", "nope", "-o", path}).status, 1);
   std::ifstream second(path);
   EXPECT_EQ(std::string((std::istreambuf_iterator<char>(second)), {}), before);
-  for (const auto& entry : std::filesystem::directory_iterator(dir))
-    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
-  std::filesystem::remove_all(dir);
+  EXPECT_EQ(dir.entries(), std::set<std::string>{"out.csv"});  // no temporary file left
 }
 
 }  // namespace

@@ -3,7 +3,6 @@
 // The warning names the file (the scene's line for a material) and the extreme value; the
 // exit status stays 0.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -12,6 +11,7 @@
 
 #include "cli_run.hpp"
 #include "shading/scene_json.hpp"
+#include "temporary_directory.hpp"
 
 namespace specshade {
 namespace {
@@ -22,18 +22,11 @@ using test_support::run_cli;
 class CliReflectanceWarning : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("specshade_reflectance_warning_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-            std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     // Column a in percent (the usual mistake), b a fluorescent sample a little above 1, c
     // with noise below 0.
     std::ofstream(path("paints.csv")) << "wavelength_nm,a,b,c\n380,40,0.5,-0.003\n580,93.3,1.08,0.2\n780,60,0.7,0.3\n";
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string path(const std::string& name) const { return dir_.file(name); }
 
   // A 16 x 10 scene whose one object has `material` (on line 5) and the background `background`
   // (line 3).
@@ -43,7 +36,7 @@ class CliReflectanceWarning : public ::testing::Test {
                                       << material << ",\n    \"shape\": {\"sphere\": {}}, \"model\": {\"type\": \"phong\"}}]\n}\n";
     return path("scene.json");
   }
-  fs::path dir_;
+  test_support::TemporaryDirectory dir_;
 };
 
 TEST_F(CliReflectanceWarning, ColourWarnsAndContinues) {

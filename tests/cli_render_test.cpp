@@ -7,6 +7,7 @@
 #include "shading/exr_io.hpp"
 #include "shading/png_io.hpp"
 #include "spectral/colour_space.hpp"
+#include "temporary_directory.hpp"
 
 namespace specshade::cli {
 namespace {
@@ -19,13 +20,8 @@ int run_cli(std::vector<std::string> args, std::string* err_text = nullptr) {
 
 class CliRender : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() / ("specshade_cli_render_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  std::filesystem::path dir_;
+  std::string path(const std::string& name) const { return dir_.file(name); }
+  test_support::TemporaryDirectory dir_;
 };
 
 TEST_F(CliRender, RendersASceneToExrPngAndSpectralExr) {

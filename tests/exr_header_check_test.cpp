@@ -13,7 +13,6 @@
 #include <ImfStringVectorAttribute.h>
 #include <ImfTiledOutputFile.h>
 #include <ImfOutputFile.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cstdint>
@@ -28,6 +27,7 @@
 #include "shading/exr_header_check.hpp"
 #include "shading/exr_io.hpp"
 #include "spectral/errors.hpp"
+#include "temporary_directory.hpp"
 
 namespace specshade {
 namespace {
@@ -36,16 +36,8 @@ namespace fs = std::filesystem;
 
 class ExrHeaderCheck : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("specshade_exr_header_check_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-            "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string file(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
+  std::string file(const std::string& name) const { return dir_.file(name); }
+  test_support::TemporaryDirectory dir_;
 };
 
 std::string read_bytes(const std::string& path) {
@@ -392,7 +384,7 @@ TEST_F(ExrHeaderCheck, NotOpenEXRAndMissingFiles) {
   write_bytes(path, std::string("\x76\x2f\x31\x01\x01\x00\x00\x00", 8));
   expect_parse_error([&] { check_exr_file(path); }, path, {"version 1; only version 2"});
   expect_parse_error([&] { check_exr_file(file("missing.exr")); }, file("missing.exr"), {"cannot open"});
-  expect_parse_error([&] { check_exr_file(dir_.string()); }, dir_.string(), {"cannot open"});
+  expect_parse_error([&] { check_exr_file(dir_.root().string()); }, dir_.root().string(), {"cannot open"});
 }
 
 }  // namespace
