@@ -7,6 +7,7 @@
 #include "shading/approximations.hpp"
 #include "shading/geometry.hpp"
 #include "shading/image.hpp"
+#include "shading/parallel_rows.hpp"
 #include "shading/prepared_scene.hpp"
 #include "shading/ray_hits.hpp"
 #include "spectral/errors.hpp"
@@ -38,9 +39,68 @@ void add_unique(std::vector<FilterMask>& masks, FilterMask m) {
   if (std::find(masks.begin(), masks.end(), m) == masks.end()) masks.push_back(m);
 }
 
+// What the pass over the pixels finds in some of the rows; merged over the threads.
+struct RowsTally {
+  std::size_t covered_pixels = 0;
+  std::vector<std::size_t> pixels;                  // per object
+  std::vector<std::vector<FilterMask>> filter_masks;  // per object
+  std::vector<std::vector<char>> lit;               // [object][light]: N·L > 0 at a visible point
+  std::vector<FilterMask> background_masks;
+  std::set<std::vector<int>> chains;
+
+  RowsTally(std::size_t objects, std::size_t lights)
+      : pixels(objects, 0), filter_masks(objects), lit(objects, std::vector<char>(lights, 0)) {}
+
+  void add_row(const Scene& scene, const std::vector<int>& filter_bit, const std::vector<Eigen::Vector3d>& directions,
+               int y) {
+    std::vector<int> chain, previous_chain{-1};
+    for (int x = 0; x < scene.width; ++x) {
+      const Eigen::Vector2d c = pixel_centre(scene, x, y);
+      hits_along(scene, c.x(), c.y(), hits_);
+      if (!hits_.empty()) ++covered_pixels;
+      chain.clear();
+      FilterMask mask = 0;
+      bool opaque = false;
+      for (const Hit& hit : hits_) {
+        const auto i = static_cast<std::size_t>(hit.object);
+        chain.push_back(hit.object);
+        ++pixels[i];
+        add_unique(filter_masks[i], mask);
+        for (std::size_t e = 0; e < directions.size(); ++e)
+          if (!lit[i][e] && ShadingGeometry::from_directions(hit.normal, directions[e], Eigen::Vector3d(0, 0, 1)).lit)
+            lit[i][e] = 1;
+        if (scene.objects[i].model.kind != ModelKind::Translucent) {
+          opaque = true;
+          break;
+        }
+        if (filter_bit[i] >= 0) mask |= FilterMask{1} << filter_bit[i];
+      }
+      if (!opaque) add_unique(background_masks, mask);
+      if (chain != previous_chain) {  // neighbouring pixels mostly see the same chain
+        chains.insert(chain);
+        previous_chain = chain;
+      }
+    }
+  }
+
+  void merge(const RowsTally& other) {
+    covered_pixels += other.covered_pixels;
+    for (std::size_t i = 0; i < pixels.size(); ++i) {
+      pixels[i] += other.pixels[i];
+      for (FilterMask m : other.filter_masks[i]) add_unique(filter_masks[i], m);
+      for (std::size_t e = 0; e < lit[i].size(); ++e) lit[i][e] = static_cast<char>(lit[i][e] | other.lit[i][e]);
+    }
+    for (FilterMask m : other.background_masks) add_unique(background_masks, m);
+    chains.insert(other.chains.begin(), other.chains.end());
+  }
+
+ private:
+  std::vector<Hit> hits_;
+};
+
 }  // namespace
 
-RenderPlan plan_render(const Scene& scene) {
+RenderPlan plan_render(const Scene& scene, int threads) {
   validate_image_size(scene.width, scene.height, "scene image");
   RenderPlan plan;
   plan.pixels = static_cast<std::size_t>(scene.width) * static_cast<std::size_t>(scene.height);
@@ -56,44 +116,29 @@ RenderPlan plan_render(const Scene& scene) {
       plan.filter_bit[i] = filters++;
     }
   }
-  // lit[i][e]: light e reaches a visible point of object i (N·L > 0).
-  std::vector<std::vector<char>> lit(scene.objects.size(), std::vector<char>(scene.lights.size(), 0));
+  // The pass over the pixels, rows spread over the threads, each thread tallying its own rows.
   std::vector<Eigen::Vector3d> directions;
   for (const Light& l : scene.lights) directions.push_back(l.direction.normalized());
-  std::set<std::vector<int>> chains;
-  std::vector<Hit> hits;
-  std::vector<int> chain, previous_chain{-1};
-  for (int y = 0; y < scene.height; ++y)
-    for (int x = 0; x < scene.width; ++x) {
-      const Eigen::Vector2d c = pixel_centre(scene, x, y);
-      hits_along(scene, c.x(), c.y(), hits);
-      if (!hits.empty()) ++plan.covered_pixels;
-      chain.clear();
-      FilterMask mask = 0;
-      bool opaque = false;
-      for (const Hit& hit : hits) {
-        const auto i = static_cast<std::size_t>(hit.object);
-        chain.push_back(hit.object);
-        ObjectPlan& o = plan.objects[i];
-        o.visible = true;
-        ++o.pixels;
-        add_unique(o.filter_masks, mask);
-        for (std::size_t e = 0; e < directions.size(); ++e)
-          if (!lit[i][e] && ShadingGeometry::from_directions(hit.normal, directions[e], Eigen::Vector3d(0, 0, 1)).lit)
-            lit[i][e] = 1;
-        if (scene.objects[i].model.kind != ModelKind::Translucent) {
-          opaque = true;
-          break;
-        }
-        if (plan.filter_bit[i] >= 0) mask |= FilterMask{1} << plan.filter_bit[i];
-      }
-      if (!opaque) add_unique(plan.background_masks, mask);
-      if (chain != previous_chain) {  // neighbouring pixels mostly see the same chain
-        chains.insert(chain);
-        previous_chain = chain;
-      }
-    }
-  plan.chains.assign(chains.begin(), chains.end());
+  std::vector<RowsTally> tallies(static_cast<std::size_t>(thread_count(threads)),
+                                 RowsTally(scene.objects.size(), scene.lights.size()));
+  run_on_threads(threads, [&](int first_row, int step) {
+    RowsTally& tally = tallies[static_cast<std::size_t>(first_row)];
+    for (int y = first_row; y < scene.height; y += step) tally.add_row(scene, plan.filter_bit, directions, y);
+  });
+  RowsTally& all = tallies.front();
+  for (std::size_t t = 1; t < tallies.size(); ++t) all.merge(tallies[t]);
+  plan.covered_pixels = all.covered_pixels;
+  std::vector<std::vector<char>>& lit = all.lit;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    ObjectPlan& o = plan.objects[i];
+    o.visible = all.pixels[i] > 0;
+    o.pixels = all.pixels[i];
+    o.filter_masks = std::move(all.filter_masks[i]);
+    std::sort(o.filter_masks.begin(), o.filter_masks.end());  // the same plan on any number of threads
+  }
+  plan.background_masks = std::move(all.background_masks);
+  std::sort(plan.background_masks.begin(), plan.background_masks.end());
+  plan.chains.assign(all.chains.begin(), all.chains.end());
 
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     ObjectPlan& o = plan.objects[i];

@@ -44,9 +44,10 @@ struct RenderPlan {
   bool rgb_path_exact = false;            // scene_approximations(scene, Actual) is empty
 };
 
-// One pass over the pixel centres (no shading). Throws InvalidArgument for an invalid image
-// size or more than kMaxFilterObjects filtering objects.
-RenderPlan plan_render(const Scene& scene);
+// One pass over the pixel centres (no shading), rows spread over `threads` threads (0: one
+// per hardware thread); the plan is the same for any number. Throws InvalidArgument for an
+// invalid image size or more than kMaxFilterObjects filtering objects.
+RenderPlan plan_render(const Scene& scene, int threads = 0);
 
 // The plan as text for `--explain`: what is evaluated and what was skipped, and why.
 std::string explain_plan(const Scene& scene, const RenderPlan& plan, EvaluationPath path);

@@ -4,14 +4,13 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <exception>
-#include <thread>
 
 #include "shading/approximations.hpp"
 #include "shading/evaluation_paths.hpp"
 #include "shading/exact_terms.hpp"
 #include "shading/hero_band_sampler.hpp"
 #include "shading/linear_basis_scene.hpp"
+#include "shading/parallel_rows.hpp"
 #include "shading/prepared_scene.hpp"
 #include "shading/ray_hits.hpp"
 #include "shading/render_plan.hpp"
@@ -48,28 +47,6 @@ std::string to_string(RGBLights lights) { return enum_name(lights, kRGBLightsNam
 
 namespace {
 
-// Runs rows(first_row, step) on the threads, rows interleaved; an exception in any of them
-// is rethrown here.
-template <class Rows>
-void run_on_threads(int requested_threads, const Rows& rows) {
-  const int threads =
-      std::max(1, requested_threads > 0 ? requested_threads : static_cast<int>(std::thread::hardware_concurrency()));
-  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(threads));
-  auto guarded = [&](int t) {
-    try {
-      rows(t, threads);
-    } catch (...) {
-      errors[static_cast<std::size_t>(t)] = std::current_exception();
-    }
-  };
-  std::vector<std::thread> workers;
-  for (int t = 1; t < threads; ++t) workers.emplace_back(guarded, t);
-  guarded(0);
-  for (auto& w : workers) w.join();
-  for (const auto& error : errors)
-    if (error) std::rethrow_exception(error);
-}
-
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -78,7 +55,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 Render render(const Scene& scene, const RenderOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  const RenderPlan plan = plan_render(scene);
+  const RenderPlan plan = plan_render(scene, options.threads);
   const bool spectral = options.path == EvaluationPath::Spectral;
   const bool exact = options.path == EvaluationPath::Exact;
   const SpectralSampling sampling = spectral ? options.sampling : SpectralSampling::Grid;

@@ -66,6 +66,30 @@ TEST(RenderPlan, CoverageChainsFiltersAndHighlights) {
   EXPECT_TRUE(none.rgb_path_exact);
 }
 
+// The pass is spread over threads, each tallying its rows: the merged plan (and so what
+// --explain prints) does not depend on their number.
+TEST(RenderPlan, SameOnAnyNumberOfThreads) {
+  for (const char* name : {"paper_translucency_under_F11.json", "paper_metals_under_D65_and_A.json"}) {
+    Scene scene = paper_scene(name);
+    scene.height = 37;  // rows not a multiple of the thread counts
+    const RenderPlan one = plan_render(scene, 1);
+    for (int threads : {2, 3, 7}) {
+      const RenderPlan many = plan_render(scene, threads);
+      EXPECT_EQ(many.covered_pixels, one.covered_pixels) << name << " on " << threads;
+      EXPECT_EQ(many.chains, one.chains) << name << " on " << threads;
+      EXPECT_EQ(many.background_masks, one.background_masks) << name << " on " << threads;
+      EXPECT_EQ(many.products, one.products) << name << " on " << threads;
+      ASSERT_EQ(many.objects.size(), one.objects.size());
+      for (std::size_t i = 0; i < one.objects.size(); ++i) {
+        EXPECT_EQ(many.objects[i].pixels, one.objects[i].pixels) << name << " object " << i;
+        EXPECT_EQ(many.objects[i].active_lights, one.objects[i].active_lights) << name << " object " << i;
+        EXPECT_EQ(many.objects[i].filter_masks, one.objects[i].filter_masks) << name << " object " << i;
+      }
+      EXPECT_EQ(explain_plan(scene, many, EvaluationPath::Exact), explain_plan(scene, one, EvaluationPath::Exact));
+    }
+  }
+}
+
 TEST(RenderPlan, InvisibleObjectsAreSkipped) {
   Scene scene = paper_scene("paper_colours_under_A.json");
   scene.objects[1].shape = Sphere{Eigen::Vector3d(100, 0, 0), 1.0};  // outside the frame
