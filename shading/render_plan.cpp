@@ -1,6 +1,7 @@
 #include "shading/render_plan.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <sstream>
 #include <set>
 
@@ -119,14 +120,16 @@ RenderPlan plan_render(const Scene& scene, int threads) {
   // The pass over the pixels, rows spread over the threads, each thread tallying its own rows.
   std::vector<Eigen::Vector3d> directions;
   for (const Light& l : scene.lights) directions.push_back(l.direction.normalized());
-  std::vector<RowsTally> tallies(static_cast<std::size_t>(thread_count(threads)),
-                                 RowsTally(scene.objects.size(), scene.lights.size()));
+  std::vector<std::optional<RowsTally>> tallies(static_cast<std::size_t>(thread_count(threads)));
   run_on_threads(threads, [&](int first_row, int step) {
-    RowsTally& tally = tallies[static_cast<std::size_t>(first_row)];
+    // Built on its own thread (its memory apart from the other threads': no false sharing),
+    // handed over when done.
+    RowsTally tally(scene.objects.size(), scene.lights.size());
     for (int y = first_row; y < scene.height; y += step) tally.add_row(scene, plan.filter_bit, directions, y);
+    tallies[static_cast<std::size_t>(first_row)].emplace(std::move(tally));
   });
-  RowsTally& all = tallies.front();
-  for (std::size_t t = 1; t < tallies.size(); ++t) all.merge(tallies[t]);
+  RowsTally& all = *tallies.front();
+  for (std::size_t t = 1; t < tallies.size(); ++t) all.merge(*tallies[t]);
   plan.covered_pixels = all.covered_pixels;
   std::vector<std::vector<char>>& lit = all.lit;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {

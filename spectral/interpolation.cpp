@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 
 #include "spectral/enum_names.hpp"
 #include "spectral/errors.hpp"
@@ -89,14 +90,16 @@ void add_extended(std::vector<double>& row, std::size_t n, std::ptrdiff_t e, dou
   for (std::size_t j = 0; j < 6; ++j) row[first + j] += weight * c[j] / 209.0;
 }
 
-void sprague_row(std::span<const double> x, double q, std::vector<double>& row) {
+// Adds the weights of target q to row (zero on entry) and returns the range [first, last) of
+// entries it touched: six neighbours, or the six end samples near a boundary.
+std::pair<std::size_t, std::size_t> sprague_row(std::span<const double> x, double q, std::vector<double>& row) {
   const std::size_t n = x.size();
   const double h = (x.back() - x.front()) / static_cast<double>(n - 1);
   std::size_t i = interval_index(x, q);
   double t = (q - x[i]) / h;
   // Exact nodes return the node value exactly.
-  if (t == 0.0) { row[i] += 1.0; return; }
-  if (t == 1.0) { row[i + 1] += 1.0; return; }
+  if (t == 0.0) { row[i] += 1.0; return {i, i + 1}; }
+  if (t == 1.0) { row[i + 1] += 1.0; return {i + 1, i + 2}; }
   // Coefficients a0..a5 of the quintic on [x_i, x_i+1] in terms of r_{i-2}..r_{i+3}.
   static constexpr double a[6][6] = {
       {0, 0, 24, 0, 0, 0},
@@ -113,6 +116,11 @@ void sprague_row(std::span<const double> x, double q, std::vector<double>& row) 
     // extended index of r_{i-2+j} is (i + 2) - 2 + j
     add_extended(row, n, static_cast<std::ptrdiff_t>(i + j), w / 24.0);
   }
+  // Extended points i .. i+5 are samples i-2 .. i+3; the boundary ones spread over the first
+  // or last six samples (n >= 6 here).
+  const std::size_t first = i < 2 ? 0 : std::min(i - 2, n - 6);
+  const std::size_t last = i + 4 > n ? n : std::max<std::size_t>(i + 4, 6);
+  return {first, last};
 }
 
 // Slopes of the not-a-knot cubic spline (scipy.interpolate.CubicSpline's system).
@@ -162,25 +170,32 @@ double spline_eval(std::span<const double> x, std::span<const double> y, const s
 
 bool outside(std::span<const double> x, double q) { return q < x.front() || q > x.back(); }
 
+// The method used on grid x (checked: Sprague needs a uniform grid).
+Interpolation checked_method(std::span<const double> x, Interpolation method) {
+  check_grid(x);
+  if (method == Interpolation::Sprague && x.size() >= 6 && !is_uniform_grid(x))
+    throw InvalidArgument("interpolation: Sprague needs a uniform wavelength grid");
+  return resolve_interpolation(method, x);
+}
+
 }  // namespace
 
 std::vector<double> interpolate(std::span<const double> x, std::span<const double> y, std::span<const double> q,
                                 Interpolation method, Extrapolation extrapolation) {
-  check_grid(x);
   if (y.size() != x.size()) throw InvalidArgument("interpolation: " + std::to_string(x.size()) + " wavelengths but " +
                                                   std::to_string(y.size()) + " values");
-  if (method == Interpolation::Sprague && x.size() >= 6 && !is_uniform_grid(x))
-    throw InvalidArgument("interpolation: Sprague needs a uniform wavelength grid");
-  method = resolve_interpolation(method, x);
+  method = checked_method(x, method);
   std::vector<double> out(q.size());
   if (method == Interpolation::Sprague) {
-    std::vector<double> row(x.size());
+    std::vector<double> row(x.size(), 0.0);
     for (std::size_t k = 0; k < q.size(); ++k) {
       if (outside(x, q[k])) continue;
-      std::fill(row.begin(), row.end(), 0.0);
-      sprague_row(x, q[k], row);
+      const auto [first, last] = sprague_row(x, q[k], row);
       double v = 0;
-      for (std::size_t j = 0; j < x.size(); ++j) v += row[j] * y[j];
+      for (std::size_t j = first; j < last; ++j) {
+        v += row[j] * y[j];
+        row[j] = 0.0;  // zero again for the next target
+      }
       out[k] = v;
     }
   } else if (method == Interpolation::CubicSpline) {
@@ -205,14 +220,45 @@ std::vector<double> interpolate(std::span<const double> x, std::span<const doubl
 
 Eigen::MatrixXd interpolation_matrix(std::span<const double> x, std::span<const double> q, Interpolation method,
                                      Extrapolation extrapolation) {
-  check_grid(x);
-  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(q.size()), static_cast<Eigen::Index>(x.size()));
-  std::vector<double> unit(x.size(), 0.0);
-  for (std::size_t j = 0; j < x.size(); ++j) {
-    unit[j] = 1.0;
-    const auto column = interpolate(x, unit, q, method, extrapolation);
-    for (std::size_t k = 0; k < q.size(); ++k) m(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(j)) = column[k];
-    unit[j] = 0.0;
+  method = checked_method(x, method);
+  const auto n = static_cast<Eigen::Index>(x.size());
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(q.size()), n);
+  if (method == Interpolation::CubicSpline) {
+    // The spline's slopes depend on every sample: interpolate the unit vectors.
+    std::vector<double> unit(x.size(), 0.0);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      unit[static_cast<std::size_t>(j)] = 1.0;
+      const auto column = interpolate(x, unit, q, method, extrapolation);
+      for (std::size_t k = 0; k < q.size(); ++k) m(static_cast<Eigen::Index>(k), j) = column[k];
+      unit[static_cast<std::size_t>(j)] = 0.0;
+    }
+    return m;
+  }
+  // Sprague and linear: the rows directly, entry for entry what interpolate() gives for the
+  // unit vectors (the weights are the same numbers).
+  std::vector<double> row(x.size(), 0.0);
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    const auto r = static_cast<Eigen::Index>(k);
+    if (outside(x, q[k])) {
+      if (extrapolation == Extrapolation::Constant) m(r, q[k] < x.front() ? 0 : n - 1) = 1.0;
+    } else if (method == Interpolation::Sprague) {
+      const auto [first, last] = sprague_row(x, q[k], row);
+      for (std::size_t j = first; j < last; ++j) {
+        m(r, static_cast<Eigen::Index>(j)) = row[j];
+        row[j] = 0.0;
+      }
+    } else if (x.size() == 1) {
+      m(r, 0) = 1.0;
+    } else {
+      const std::size_t i = interval_index(x, q[k]);
+      const double t = (q[k] - x[i]) / (x[i + 1] - x[i]);
+      if (t == 1.0) {
+        m(r, static_cast<Eigen::Index>(i + 1)) = 1.0;
+      } else {
+        m(r, static_cast<Eigen::Index>(i)) = 1.0 - t;  // y_i + t (y_i+1 − y_i) for the unit vectors, exactly
+        m(r, static_cast<Eigen::Index>(i + 1)) = t;
+      }
+    }
   }
   return m;
 }

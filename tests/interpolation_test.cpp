@@ -95,6 +95,34 @@ TEST(Interpolation, MatrixFormEqualsDirectForm) {
   }
 }
 
+// The matrix is built row by row (six Sprague weights, two linear ones): each column must be
+// exactly the interpolation of a unit vector, as when it was built column by column.
+TEST(Interpolation, MatrixColumnsAreTheInterpolatedUnitVectors) {
+  const std::vector<double> irregular{380, 383, 390, 401, 420, 433, 450, 480, 500};
+  const auto uniform = grid(380, 500, 10);
+  const std::vector<double> single{550};
+  auto q = grid(370, 510, 1);
+  q.push_back(385.25);  // between the 1 nm targets
+  for (const auto* x : {&irregular, &uniform, &single})
+    for (auto method : {Interpolation::Auto, Interpolation::Sprague, Interpolation::CubicSpline, Interpolation::Linear})
+      for (auto extrapolation : {Extrapolation::Constant, Extrapolation::Zero}) {
+        if (method == Interpolation::Sprague && x == &irregular) continue;  // rejected (test below)
+        const Eigen::MatrixXd m = interpolation_matrix(*x, q, method, extrapolation);
+        ASSERT_EQ(m.rows(), static_cast<Eigen::Index>(q.size()));
+        ASSERT_EQ(m.cols(), static_cast<Eigen::Index>(x->size()));
+        std::vector<double> unit(x->size(), 0.0);
+        for (std::size_t j = 0; j < x->size(); ++j) {
+          unit[j] = 1.0;
+          const auto column = interpolate(*x, unit, q, method, extrapolation);
+          for (std::size_t k = 0; k < q.size(); ++k)
+            ASSERT_EQ(m(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(j)), column[k])
+                << "x of " << x->size() << ", method " << to_string(method) << ", " << to_string(extrapolation)
+                << ", target " << q[k] << " nm, sample " << j;
+          unit[j] = 0.0;
+        }
+      }
+}
+
 TEST(Interpolation, AutoPicksSpragueForUniformAndSplineForIrregular) {
   EXPECT_EQ(resolve_interpolation(Interpolation::Auto, grid(380, 780, 10)), Interpolation::Sprague);
   EXPECT_EQ(resolve_interpolation(Interpolation::Auto, std::vector<double>{1, 2, 4, 8, 16, 32}), Interpolation::CubicSpline);
