@@ -24,6 +24,16 @@ void check_index(const char* function, double n, double k) {
                           ", k = " + std::to_string(k) + ")");
 }
 
+// |a / b|² without a complex division (GCC's careful one is a library call, the bulk of a
+// conductor's cost): both scaled by b's larger component, then |a|² / |b|². Here |a| <= |b|
+// (Re w >= 0, c >= 0), so nothing overflows; b = 0 cannot happen for the indices allowed,
+// and would give the grazing limit 1.
+double norm_of_ratio(std::complex<double> a, std::complex<double> b) {
+  const double scale = std::max(std::abs(b.real()), std::abs(b.imag()));
+  if (!(scale > 0.0)) return 1.0;
+  return std::norm(a / scale) / std::norm(b / scale);
+}
+
 }  // namespace
 
 PolarisedReflectance fresnel_conductor_polarised(double cos_theta, double n_in, double k_in) {
@@ -38,9 +48,8 @@ PolarisedReflectance fresnel_conductor_polarised(double cos_theta, double n_in, 
   // η cos θt = η sqrt(1 − sin²θ/η²) = sqrt(η² − sin²θ) (Born & Wolf; same branch for n, k >= 0).
   const std::complex<double> w = std::sqrt(eta2 - sin2);
   // The denominators vanish only for η² = 1 (c + w) or η = 0 (η²c + w), both excluded above.
-  const std::complex<double> rs = (c - w) / (c + w);
-  const std::complex<double> rp = (eta2 * c - w) / (eta2 * c + w);  // (η cos θ − cos θt)/(η cos θ + cos θt), times η/η
-  return {clamp_unit(std::norm(rs)), clamp_unit(std::norm(rp))};
+  // rs = (c − w)/(c + w), rp = (η²c − w)/(η²c + w) ((η cos θ − cos θt)/(η cos θ + cos θt), times η/η).
+  return {clamp_unit(norm_of_ratio(c - w, c + w)), clamp_unit(norm_of_ratio(eta2 * c - w, eta2 * c + w))};
 }
 
 double fresnel_conductor(double cos_theta, double n, double k) {
