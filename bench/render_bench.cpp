@@ -1,14 +1,15 @@
 // The renderer's paths on the paper scenes of data/scenes/ at their own size (512 × 320):
 // the RGB shortcut, the exact path and the spectral brute force at 5 and 1 nm. Time per
 // pixel is in the `ns_per_pixel` counter; their ratio is what `specshade bench` reports as
-// exact ÷ RGB.
+// exact ÷ RGB. BM_Plan times the plan pass alone on 1 and 2 threads.
 //
-//   build/bench/specshade_bench --benchmark_filter=Render --benchmark_counters_tabular=true
+//   build/bench/specshade_bench --benchmark_filter='Render|Plan' --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <string>
 
+#include "shading/render_plan.hpp"
 #include "shading/renderer.hpp"
 #include "shading/scene_json.hpp"
 
@@ -35,6 +36,18 @@ void BM_Render(benchmark::State& state, EvaluationPath path, double interval_nm)
   state.counters["ns_per_pixel"] = seconds * 1e9 / (static_cast<double>(state.iterations()) * pixels);
 }
 
+// The plan pass alone (render_plan.hpp), on 1 and 2 threads: part of every path's set-up.
+void BM_Plan(benchmark::State& state) {
+  const Scene scene = read_scene_file(std::string(SPECSHADE_SOURCE_DIR) + "/data/scenes/" + kScenes[state.range(0)]);
+  const int threads = static_cast<int>(state.range(1));
+  for (auto _ : state) {
+    RenderPlan plan = plan_render(scene, threads);
+    benchmark::DoNotOptimize(plan.covered_pixels);
+  }
+  state.SetLabel(kScenes[state.range(0)]);
+}
+
+BENCHMARK(BM_Plan)->ArgsProduct({{0, 1, 2}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Render, rgb, EvaluationPath::RGBShortcut, 0.0)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Render, exact, EvaluationPath::Exact, 0.0)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Render, spectral_5nm, EvaluationPath::Spectral, 5.0)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
