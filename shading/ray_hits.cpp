@@ -30,9 +30,10 @@ void hits_along(const Scene& scene, double x, double y, std::vector<Hit>& hits) 
   for (std::size_t i = 0; i < scene.objects.size(); ++i)
     if (auto hit = intersect(scene.objects[i].shape, x, y)) {
       hit->object = static_cast<int>(i);
-      hits.push_back(*hit);
+      // Inserted before the first farther hit: nearest first, equal depths in object order.
+      const auto farther = std::find_if(hits.begin(), hits.end(), [&](const Hit& h) { return h.z < hit->z; });
+      hits.insert(farther, *hit);
     }
-  std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return a.z > b.z; });
 }
 
 Eigen::Vector2d pixel_centre(const Scene& scene, int x, int y) {

@@ -20,7 +20,8 @@ struct Hit {
 // The hit of the ray through (x, y) with one shape, if any (a plane seen edge-on: none).
 std::optional<Hit> intersect(const Shape& shape, double x, double y);
 
-// Every hit along the ray through (x, y), nearest first. `hits` is cleared and reused.
+// Every hit along the ray through (x, y), nearest first (hits at equal depth in the order of
+// Scene::objects). `hits` is cleared and reused.
 void hits_along(const Scene& scene, double x, double y, std::vector<Hit>& hits);
 
 // The scene point at the centre of pixel (x, y) (y up in the scene, down in the image).
