@@ -1,10 +1,10 @@
 #include "shading/display.hpp"
 
-#include <array>
 #include <OpenColorIO/OpenColorIO.h>
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <string>

@@ -1,7 +1,7 @@
 #include "shading/fresnel.hpp"
 
-#include <array>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 

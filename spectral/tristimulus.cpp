@@ -1,7 +1,7 @@
 #include "spectral/tristimulus.hpp"
 
-#include <array>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
