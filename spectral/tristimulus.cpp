@@ -101,10 +101,6 @@ void check_weights(const TristimulusWeights& weights) {
                           std::to_string(weights.shape.size()) + " wavelengths of " + weights.shape.to_string());
 }
 
-}  // namespace
-
-namespace {
-
 constexpr std::array kTristimulusMethodNames{EnumName<TristimulusMethod>{TristimulusMethod::Integration, "integration"},
                                              EnumName<TristimulusMethod>{TristimulusMethod::ASTME308, "astm-e308"}};
 
