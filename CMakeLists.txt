@@ -15,11 +15,39 @@ option(SPECSHADE_BUILD_CLI "Build the specshade command-line program" ON)
 
 include(GNUInstallDirs)
 include(cmake/SpecshadeWarnings.cmake)
+include(cmake/SpecshadeLibrary.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
+# The layers, each a folder and a library, each including only the ones before it
+# (cmake/check_layers.cmake, run before any library is compiled):
+#   spectral/  distributions, interpolation, observers and illuminants, integration rules,
+#              colour spaces and differences, spectral file readers, datasets
+#   image/     image types, EXR and PNG, display transforms, atomic writes, contact sheets
+#   shading/   the paper's models (models/), scenes (scene/), the renderer and its paths (render/)
+#   analysis/  comparisons, the atlas, method studies, the lobe fit, the paper's figures
+#   report/    HTML reports, SVG plots, heat maps
+#   cli/       the specshade program
+set(SPECSHADE_LAYERS spectral image shading analysis report cli)
+set(layer_sources "")
+foreach(layer IN LISTS SPECSHADE_LAYERS)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${layer}/*.hpp ${PROJECT_SOURCE_DIR}/${layer}/*.cpp)
+  list(APPEND layer_sources ${sources})
+endforeach()
+add_custom_command(
+  OUTPUT ${PROJECT_BINARY_DIR}/layers.checked
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DSTAMP=${PROJECT_BINARY_DIR}/layers.checked
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake
+  DEPENDS ${layer_sources} ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake
+  COMMENT "Checking the layer rule (cmake/check_layers.cmake)"
+  VERBATIM)
+add_custom_target(specshade_layer_check DEPENDS ${PROJECT_BINARY_DIR}/layers.checked)
+
 add_subdirectory(spectral)
+add_subdirectory(image)
 add_subdirectory(shading)
+add_subdirectory(analysis)
+add_subdirectory(report)
 if(SPECSHADE_BUILD_CLI)
   add_subdirectory(cli)
 endif()

@@ -1,5 +1,5 @@
 // Per-spectrum throughput of the tristimulus integration methods of issue 5 on the 24
-// ColorChecker patches under F11 (shading/colorchecker_methods.hpp): one iteration is the
+// ColorChecker patches under F11 (analysis/colorchecker_methods.hpp): one iteration is the
 // per-spectrum work for all 24 patches, the set-up (weights, nodes, tables, bases) is done
 // before the loop. Items are spectra; each benchmark also reports the method's max ΔE00
 // against 1 nm brute force as a counter.
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "shading/colorchecker_methods.hpp"
+#include "analysis/colorchecker_methods.hpp"
 #include "spectral/datasets.hpp"
 #include "spectral/illuminants.hpp"
 

@@ -9,9 +9,9 @@
 #include <chrono>
 #include <string>
 
-#include "shading/render_plan.hpp"
-#include "shading/renderer.hpp"
-#include "shading/scene_json.hpp"
+#include "shading/render/render_plan.hpp"
+#include "shading/render/renderer.hpp"
+#include "shading/scene/scene_json.hpp"
 
 namespace specshade {
 namespace {

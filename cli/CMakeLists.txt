@@ -9,7 +9,7 @@ list(REMOVE_ITEM CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 # The commands as a library, so that tests drive them in-process.
 add_library(specshade_cli STATIC ${CLI_SOURCES})
 target_include_directories(specshade_cli PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(specshade_cli PUBLIC specshade::spectral specshade::shading CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json fmt::fmt specshade_warnings)
+target_link_libraries(specshade_cli PUBLIC specshade::report CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json fmt::fmt specshade_warnings)
 
 add_executable(specshade main.cpp)
 target_link_libraries(specshade PRIVATE specshade_cli specshade_warnings)

@@ -10,14 +10,14 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "shading/atomic_write.hpp"
+#include "image/atomic_write.hpp"
 #include "cli/commands.hpp"
 #include "cli/output_paths.hpp"
-#include "shading/atlas.hpp"
-#include "shading/cosine_lobe_fit.hpp"
-#include "shading/html_report.hpp"
-#include "shading/microfacet.hpp"
-#include "shading/svg_plot.hpp"
+#include "analysis/atlas.hpp"
+#include "analysis/cosine_lobe_fit.hpp"
+#include "report/html_report.hpp"
+#include "shading/models/microfacet.hpp"
+#include "report/svg_plot.hpp"
 #include "spectral/errors.hpp"
 
 namespace specshade::cli {

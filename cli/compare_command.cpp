@@ -7,15 +7,15 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "shading/atomic_write.hpp"
+#include "image/atomic_write.hpp"
 #include "cli/commands.hpp"
 #include "cli/output_paths.hpp"
-#include "shading/comparison.hpp"
-#include "shading/figure_sheets.hpp"
-#include "shading/heat_map.hpp"
-#include "shading/html_report.hpp"
-#include "shading/scene_json.hpp"
-#include "shading/svg_plot.hpp"
+#include "analysis/comparison.hpp"
+#include "analysis/figure_sheets.hpp"
+#include "report/heat_map.hpp"
+#include "report/html_report.hpp"
+#include "shading/scene/scene_json.hpp"
+#include "report/svg_plot.hpp"
 #include "spectral/errors.hpp"
 
 namespace specshade::cli {

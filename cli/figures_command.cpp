@@ -7,9 +7,9 @@
 #include "cli/commands.hpp"
 #include "cli/output_chromaticities.hpp"
 #include "cli/output_paths.hpp"
-#include "shading/exr_io.hpp"
-#include "shading/figure_sheets.hpp"
-#include "shading/png_io.hpp"
+#include "image/exr_io.hpp"
+#include "analysis/figure_sheets.hpp"
+#include "image/png_io.hpp"
 #include "spectral/errors.hpp"
 
 namespace specshade::cli {

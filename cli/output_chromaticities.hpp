@@ -2,8 +2,8 @@
 // The chromaticities attribute of the EXR files specshade writes: renders are linear CIE 1931
 // RGB (primaries 700 / 546.1 / 435.8 nm, white E).
 
-#include "shading/exr_io.hpp"
-#include "spectral/colour_space.hpp"
+#include "image/exr_io.hpp"
+#include "spectral/colour/colour_space.hpp"
 
 namespace specshade::cli {
 

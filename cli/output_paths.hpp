@@ -1,7 +1,7 @@
 #pragma once
 // Output paths checked before a command computes anything: a path that cannot be written
 // fails at once, naming the option, before any file is touched. (The writers themselves
-// are atomic, shading/atomic_write.hpp: a run that fails later leaves earlier files intact.)
+// are atomic, image/atomic_write.hpp: a run that fails later leaves earlier files intact.)
 
 #include <string>
 

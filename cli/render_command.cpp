@@ -6,11 +6,11 @@
 #include "cli/commands.hpp"
 #include "cli/output_chromaticities.hpp"
 #include "cli/output_paths.hpp"
-#include "shading/exr_io.hpp"
-#include "shading/figure_sheets.hpp"
-#include "shading/png_io.hpp"
-#include "shading/render_plan.hpp"
-#include "shading/scene_json.hpp"
+#include "image/exr_io.hpp"
+#include "analysis/figure_sheets.hpp"
+#include "image/png_io.hpp"
+#include "shading/render/render_plan.hpp"
+#include "shading/scene/scene_json.hpp"
 #include "spectral/errors.hpp"
 
 namespace specshade::cli {

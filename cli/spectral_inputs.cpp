@@ -7,7 +7,7 @@
 #include "spectral/illuminants.hpp"
 #include "spectral/reflectance_range.hpp"
 #include "spectral/sample_sets.hpp"
-#include "spectral/spectral_file.hpp"
+#include "spectral/io/spectral_file.hpp"
 
 namespace specshade::cli {
 

@@ -1,16 +1,15 @@
-# Installable package: find_package(specshade) gives specshade::spectral and specshade::shading.
+# Installable package: find_package(specshade) gives one target per layer, specshade::spectral,
+# ::image, ::shading, ::analysis and ::report (each links the ones below it). The public
+# headers are installed by specshade_add_library (cmake/SpecshadeLibrary.cmake).
 include(CMakePackageConfigHelpers)
 
 set(SPECSHADE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/specshade)
 
-install(TARGETS specshade_spectral specshade_shading EXPORT specshadeTargets
+get_property(SPECSHADE_LIBRARIES GLOBAL PROPERTY SPECSHADE_LIBRARIES)
+install(TARGETS ${SPECSHADE_LIBRARIES} EXPORT specshadeTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-foreach(dir spectral shading)
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/specshade/${dir}
-          FILES_MATCHING PATTERN "*.hpp")
-endforeach()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/specshade
         FILES_MATCHING PATTERN "*.csv" PATTERN "*.md")
 install(EXPORT specshadeTargets NAMESPACE specshade:: DESTINATION ${SPECSHADE_CMAKE_DIR})

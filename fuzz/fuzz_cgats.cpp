@@ -1,6 +1,6 @@
-// libFuzzer harness: CGATS.17 text (spectral/cgats_reader.hpp, read_cgats_text).
+// libFuzzer harness: CGATS.17 text (spectral/io/cgats_reader.hpp, read_cgats_text).
 #include "fuzz_common.hpp"
-#include "spectral/cgats_reader.hpp"
+#include "spectral/io/cgats_reader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   specshade_fuzz::run_parser([&] {

@@ -1,6 +1,6 @@
-// libFuzzer harness: spectral CSV text (spectral/csv_reader.hpp, read_spectral_csv_text).
+// libFuzzer harness: spectral CSV text (spectral/io/csv_reader.hpp, read_spectral_csv_text).
 #include "fuzz_common.hpp"
-#include "spectral/csv_reader.hpp"
+#include "spectral/io/csv_reader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   specshade_fuzz::run_parser([&] {

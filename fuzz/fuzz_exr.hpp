@@ -2,7 +2,7 @@
 // The EXR readers take a path: each input is written to one file in a private temp folder.
 //
 // Inputs whose header declares more than the file holds are rejected by the readers
-// themselves (shading/exr_header_check.hpp) before OpenEXR sees them, so every input goes
+// themselves (image/exr_header_check.hpp) before OpenEXR sees them, so every input goes
 // to the parser.
 #include <fstream>
 

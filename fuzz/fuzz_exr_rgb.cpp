@@ -1,6 +1,6 @@
-// libFuzzer harness: RGB OpenEXR files (shading/exr_io.hpp, read_exr_rgb).
+// libFuzzer harness: RGB OpenEXR files (image/exr_io.hpp, read_exr_rgb).
 #include "fuzz_exr.hpp"
-#include "shading/exr_io.hpp"
+#include "image/exr_io.hpp"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   (void)specshade_fuzz::scratch_directory();

@@ -1,4 +1,4 @@
-// libFuzzer harness: JSON scenes (shading/scene_json.hpp, read_scene_json).
+// libFuzzer harness: JSON scenes (shading/scene/scene_json.hpp, read_scene_json).
 //
 // File names in a scene ("file" members of materials and light spectra — the only values the
 // reader passes to the filesystem) resolve against the base directory, here an empty private
@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "fuzz_common.hpp"
-#include "shading/scene_json.hpp"
+#include "shading/scene/scene_json.hpp"
 
 namespace {
 

@@ -1,6 +1,6 @@
-// libFuzzer harness: spectral OpenEXR files (shading/exr_io.hpp, read_spectral_exr).
+// libFuzzer harness: spectral OpenEXR files (image/exr_io.hpp, read_spectral_exr).
 #include "fuzz_exr.hpp"
-#include "shading/exr_io.hpp"
+#include "image/exr_io.hpp"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   (void)specshade_fuzz::scratch_directory();

@@ -1,8 +1,8 @@
-// libFuzzer harness: the format dispatcher (spectral/spectral_file.hpp, read_spectral_text).
+// libFuzzer harness: the format dispatcher (spectral/io/spectral_file.hpp, read_spectral_text).
 // The source name has the extension .txt, so the format is detected from the content (CSV
 // or CGATS); detect_spectral_file_format is also run with the names whose extension decides.
 #include "fuzz_common.hpp"
-#include "spectral/spectral_file.hpp"
+#include "spectral/io/spectral_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text = specshade_fuzz::as_text(data, size);

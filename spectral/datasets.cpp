@@ -4,7 +4,7 @@
 #include <memory>
 #include <mutex>
 
-#include "spectral/csv_reader.hpp"
+#include "spectral/io/csv_reader.hpp"
 #include "spectral/embedded_datasets.hpp"
 #include "spectral/errors.hpp"
 

@@ -1,7 +1,7 @@
 #include "spectral/paper_colours.hpp"
 
 #include "spectral/cmfs.hpp"
-#include "spectral/colour_space.hpp"
+#include "spectral/colour/colour_space.hpp"
 #include "spectral/errors.hpp"
 #include "spectral/sample_colours.hpp"
 

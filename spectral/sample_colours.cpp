@@ -1,6 +1,6 @@
 #include "spectral/sample_colours.hpp"
 
-#include "spectral/colour_models.hpp"
+#include "spectral/colour/colour_models.hpp"
 #include "spectral/errors.hpp"
 
 namespace specshade {

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "spectral/chromatic_adaptation.hpp"
+#include "spectral/colour/chromatic_adaptation.hpp"
 #include "spectral/cmfs.hpp"
-#include "spectral/colour_space.hpp"
+#include "spectral/colour/colour_space.hpp"
 #include "spectral/spectral_distribution.hpp"
 #include "spectral/tristimulus.hpp"
 

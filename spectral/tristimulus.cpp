@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "spectral/astm_e2022.hpp"
+#include "spectral/integration/astm_e2022.hpp"
 #include "spectral/enum_names.hpp"
 #include "spectral/errors.hpp"
 #include "spectral/interpolation.hpp"

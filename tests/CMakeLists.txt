@@ -5,7 +5,7 @@ include(GoogleTest)
 
 file(GLOB SPECSHADE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(specshade_tests ${SPECSHADE_TEST_SOURCES})
-target_link_libraries(specshade_tests PRIVATE specshade::spectral specshade::shading specshade_cli nlohmann_json::nlohmann_json
+target_link_libraries(specshade_tests PRIVATE specshade_cli nlohmann_json::nlohmann_json
                       OpenEXR::OpenEXR GTest::gtest_main specshade_warnings)
 target_compile_definitions(specshade_tests PRIVATE
   SPECSHADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -17,6 +17,11 @@ add_test(NAME install_consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
                  -P ${PROJECT_SOURCE_DIR}/cmake/test_install_consumer.cmake)
+
+# The layer rule of the tree (cmake/check_layers.cmake) holds and catches an upward include.
+add_test(NAME layer_rule
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/layer_rule
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layer_rule_test.cmake)
 
 # The program itself: exit status and output of the README's main job.
 add_test(NAME cli_colour_default COMMAND specshade colour)

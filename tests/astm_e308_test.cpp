@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "spectral/astm_e2022.hpp"
+#include "spectral/integration/astm_e2022.hpp"
 #include "spectral/blackbody.hpp"
 #include "spectral/cmfs.hpp"
 #include "spectral/datasets.hpp"

@@ -1,7 +1,7 @@
 // The validation atlas (PAPER.md §5): the metal Fresnel atlas (assumption 3 of §4 and its
 // alternatives against the exact conductor Fresnel term) and the ColorChecker white-light
 // error (§2's white-light assumption, without and with CAT02 adaptation).
-#include "shading/atlas.hpp"
+#include "analysis/atlas.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "spectral/blackbody.hpp"
-#include "spectral/cct.hpp"
+#include "spectral/colour/cct.hpp"
 #include "spectral/illuminants.hpp"
 
 namespace specshade {

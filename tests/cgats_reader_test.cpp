@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "spectral/cgats_reader.hpp"
+#include "spectral/io/cgats_reader.hpp"
 #include "spectral/datasets.hpp"
 #include "spectral/errors.hpp"
 

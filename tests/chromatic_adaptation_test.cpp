@@ -1,4 +1,4 @@
-#include "spectral/chromatic_adaptation.hpp"
+#include "spectral/colour/chromatic_adaptation.hpp"
 
 #include <gtest/gtest.h>
 

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
-#include "shading/exr_io.hpp"
+#include "image/exr_io.hpp"
 #include "temporary_directory.hpp"
 
 namespace specshade::cli {

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "cli_run.hpp"
-#include "shading/scene_json.hpp"
+#include "shading/scene/scene_json.hpp"
 #include "temporary_directory.hpp"
 
 namespace specshade {

@@ -4,9 +4,9 @@
 #include <filesystem>
 
 #include "cli_run.hpp"
-#include "shading/exr_io.hpp"
-#include "shading/png_io.hpp"
-#include "spectral/colour_space.hpp"
+#include "image/exr_io.hpp"
+#include "image/png_io.hpp"
+#include "spectral/colour/colour_space.hpp"
 #include "temporary_directory.hpp"
 
 namespace specshade::cli {

@@ -1,4 +1,4 @@
-// Integration methods against error on the ColorChecker (shading/colorchecker_methods.hpp,
+// Integration methods against error on the ColorChecker (analysis/colorchecker_methods.hpp,
 // issue 5): 1 nm brute force is the reference, E308 at 10 nm stays within ~1e-3 ΔE00 under
 // D65, point sampling at 10 / 20 nm fails under the fluorescent lamps, and the choice of the
 // fastest method meeting a tolerance. No assertion here depends on a time; the table of
@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "shading/colorchecker_methods.hpp"
-#include "spectral/astm_e2022.hpp"
+#include "analysis/colorchecker_methods.hpp"
+#include "spectral/integration/astm_e2022.hpp"
 #include "spectral/datasets.hpp"
 #include "spectral/tristimulus.hpp"
 #include "spectral/errors.hpp"

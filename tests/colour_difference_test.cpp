@@ -1,4 +1,4 @@
-#include "spectral/colour_difference.hpp"
+#include "spectral/colour/colour_difference.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "spectral/colour_models.hpp"
+#include "spectral/colour/colour_models.hpp"
 
 #include <gtest/gtest.h>
 

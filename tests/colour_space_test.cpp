@@ -1,4 +1,4 @@
-#include "spectral/colour_space.hpp"
+#include "spectral/colour/colour_space.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "spectral/colour_models.hpp"
+#include "spectral/colour/colour_models.hpp"
 #include "spectral/errors.hpp"
 
 namespace specshade {

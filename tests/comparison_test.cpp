@@ -2,8 +2,8 @@
 // holds, and the error split between the light assumption and the spectral products.
 #include <gtest/gtest.h>
 
-#include "shading/comparison.hpp"
-#include "shading/paper_figures.hpp"
+#include "analysis/comparison.hpp"
+#include "analysis/paper_figures.hpp"
 #include "spectral/illuminants.hpp"
 
 namespace specshade {

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "shading/bitmap_font.hpp"
-#include "shading/contact_sheet.hpp"
-#include "shading/image.hpp"
-#include "shading/png_io.hpp"
+#include "image/bitmap_font.hpp"
+#include "image/contact_sheet.hpp"
+#include "image/image.hpp"
+#include "image/png_io.hpp"
 #include "spectral/errors.hpp"
 
 namespace specshade {

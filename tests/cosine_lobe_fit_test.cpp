@@ -1,7 +1,7 @@
 // eq. (15) and eq. (16) fitted numerically to eq. (12) (PAPER.md §4 "Cheaper forms", §5):
 // exact recovery of known parameters, the fit to the two-lobe Beckmann highlight of
 // figs. 10/11, and the exponent relation of the coplanar case.
-#include "shading/cosine_lobe_fit.hpp"
+#include "analysis/cosine_lobe_fit.hpp"
 
 #include <gtest/gtest.h>
 

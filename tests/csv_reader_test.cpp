@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "spectral/csv_reader.hpp"
+#include "spectral/io/csv_reader.hpp"
 #include "spectral/errors.hpp"
-#include "spectral/spectral_file.hpp"
+#include "spectral/io/spectral_file.hpp"
 
 namespace specshade {
 namespace {

@@ -1,4 +1,4 @@
-#include "shading/display.hpp"
+#include "image/display.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "spectral/chromatic_adaptation.hpp"
+#include "spectral/colour/chromatic_adaptation.hpp"
 #include "spectral/cmfs.hpp"
-#include "spectral/colour_space.hpp"
+#include "spectral/colour/colour_space.hpp"
 #include "spectral/errors.hpp"
 
 namespace specshade {

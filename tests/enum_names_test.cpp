@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include "shading/display.hpp"
-#include "shading/fresnel.hpp"
-#include "shading/renderer.hpp"
+#include "image/display.hpp"
+#include "shading/models/fresnel.hpp"
+#include "shading/render/renderer.hpp"
 #include "spectral/cmfs.hpp"
 #include "spectral/interpolation.hpp"
 #include "spectral/tristimulus.hpp"

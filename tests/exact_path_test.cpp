@@ -7,14 +7,14 @@
 #include <filesystem>
 #include <random>
 
-#include "shading/colour_error.hpp"
-#include "shading/error_statistics.hpp"
-#include "shading/exact_terms.hpp"
-#include "shading/fresnel_integral_table.hpp"
-#include "shading/metal_ior.hpp"
-#include "shading/paper_figures.hpp"
-#include "shading/renderer.hpp"
-#include "shading/scene_json.hpp"
+#include "analysis/colour_error.hpp"
+#include "analysis/error_statistics.hpp"
+#include "shading/render/exact_terms.hpp"
+#include "shading/render/fresnel_integral_table.hpp"
+#include "shading/models/metal_ior.hpp"
+#include "analysis/paper_figures.hpp"
+#include "shading/render/renderer.hpp"
+#include "shading/scene/scene_json.hpp"
 #include "spectral/errors.hpp"
 #include "spectral/illuminants.hpp"
 

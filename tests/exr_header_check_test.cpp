@@ -1,5 +1,5 @@
 // The EXR readers check a file's header against the file before OpenEXR reads it
-// (shading/exr_header_check.hpp): the fuzzing findings in fuzz/regressions/ fail at once with
+// (image/exr_header_check.hpp): the fuzzing findings in fuzz/regressions/ fail at once with
 // a ParseError naming the file, and every kind of file OpenEXR writes — each compression,
 // tiled with mip- and rip-maps, multi-part — still reads.
 #include <gtest/gtest.h>
@@ -24,8 +24,8 @@
 #include <string>
 #include <vector>
 
-#include "shading/exr_header_check.hpp"
-#include "shading/exr_io.hpp"
+#include "image/exr_header_check.hpp"
+#include "image/exr_io.hpp"
 #include "spectral/errors.hpp"
 #include "temporary_directory.hpp"
 

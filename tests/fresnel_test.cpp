@@ -2,7 +2,7 @@
 // values, eq. (19) and its inverse, Schlick, the model switch, and every degenerate limit;
 // then the measured metal indices by name and their normal-incidence reflectance against the
 // values tabulated in the data README (n and k interpolated linearly there).
-#include "shading/fresnel.hpp"
+#include "shading/models/fresnel.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,7 +20,7 @@
 #include <utility>
 #include <vector>
 
-#include "shading/metal_ior.hpp"
+#include "shading/models/metal_ior.hpp"
 #include "spectral/errors.hpp"
 
 namespace specshade {
@@ -337,7 +337,7 @@ TEST(FresnelLimits, NeverNaNOrInfOverAGrid) {
   }
 }
 
-// ---- Metal indices (shading/metal_ior.hpp) ----
+// ---- Metal indices (shading/models/metal_ior.hpp) ----
 
 const std::vector<double> kTableWavelengths = {450.0, 550.0, 600.0, 650.0};
 

@@ -1,4 +1,4 @@
-// Hero-wavelength Monte Carlo (spectral/hero_wavelength.hpp, spectral/pcg32.hpp): the PCG32
+// Hero-wavelength Monte Carlo (spectral/integration/hero_wavelength.hpp, spectral/pcg32.hpp): the PCG32
 // reference sequence, the pdfs and their inverse CDFs, the random rule equal to the estimator,
 // unbiasedness against 1 nm brute force within a confidence bound, and the 1 / √M error.
 #include <gtest/gtest.h>
@@ -11,10 +11,10 @@
 #include "spectral/cmfs.hpp"
 #include "spectral/datasets.hpp"
 #include "spectral/errors.hpp"
-#include "spectral/hero_wavelength.hpp"
+#include "spectral/integration/hero_wavelength.hpp"
 #include "spectral/illuminants.hpp"
 #include "spectral/pcg32.hpp"
-#include "spectral/wavelength_rule.hpp"
+#include "spectral/integration/wavelength_rule.hpp"
 
 namespace specshade {
 namespace {

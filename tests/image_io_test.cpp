@@ -18,10 +18,10 @@
 #include <string>
 #include <vector>
 
-#include "shading/atomic_write.hpp"
-#include "shading/exr_io.hpp"
-#include "shading/image.hpp"
-#include "shading/png_io.hpp"
+#include "image/atomic_write.hpp"
+#include "image/exr_io.hpp"
+#include "image/image.hpp"
+#include "image/png_io.hpp"
 #include "spectral/errors.hpp"
 #include "temporary_directory.hpp"
 

@@ -11,7 +11,7 @@
 #include <random>
 #include <vector>
 
-#include "shading/spectral_grid.hpp"
+#include "shading/scene/spectral_grid.hpp"
 #include "spectral/cmfs.hpp"
 #include "spectral/illuminants.hpp"
 #include "spectral/interpolation.hpp"

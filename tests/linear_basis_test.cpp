@@ -1,4 +1,4 @@
-// Peercy 1993 linear bases (spectral/linear_basis.hpp): orthonormality, the full basis
+// Peercy 1993 linear bases (spectral/integration/linear_basis.hpp): orthonormality, the full basis
 // reproducing brute force exactly, the product operator, and errors falling with m.
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 #include "spectral/datasets.hpp"
 #include "spectral/errors.hpp"
 #include "spectral/illuminants.hpp"
-#include "spectral/linear_basis.hpp"
-#include "spectral/wavelength_rule.hpp"
+#include "spectral/integration/linear_basis.hpp"
+#include "spectral/integration/wavelength_rule.hpp"
 
 namespace specshade {
 namespace {

@@ -1,7 +1,7 @@
 // The microfacet terms of the metal model: eq. (13) Beckmann and its two-lobe mix, the
 // eq. (14) constraint, eq. (18) geometric attenuation — hand computations, the normalisation
 // of D, and the degenerate limits.
-#include "shading/microfacet.hpp"
+#include "shading/models/microfacet.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The paper's C_s and C_0 (eq. (2)) and C̄_0 (eq. (4)), against independent computations.
 #include <gtest/gtest.h>
 
-#include "spectral/colour_space.hpp"
+#include "spectral/colour/colour_space.hpp"
 #include "spectral/datasets.hpp"
 #include "spectral/illuminants.hpp"
 #include "spectral/paper_colours.hpp"

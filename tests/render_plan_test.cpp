@@ -4,9 +4,9 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "shading/render_plan.hpp"
-#include "shading/renderer.hpp"
-#include "shading/scene_json.hpp"
+#include "shading/render/render_plan.hpp"
+#include "shading/render/renderer.hpp"
+#include "shading/scene/scene_json.hpp"
 #include "spectral/errors.hpp"
 #include "spectral/illuminants.hpp"
 

@@ -2,9 +2,9 @@
 // differ where an approximation is made; geometry and coverage of a sphere.
 #include <gtest/gtest.h>
 
-#include "shading/metal_ior.hpp"
-#include "shading/paper_figures.hpp"
-#include "shading/renderer.hpp"
+#include "shading/models/metal_ior.hpp"
+#include "analysis/paper_figures.hpp"
+#include "shading/render/renderer.hpp"
 #include "spectral/datasets.hpp"
 #include "spectral/errors.hpp"
 #include "spectral/illuminants.hpp"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Checks that an HTML report of shading/html_report.hpp renders in Debian's headless Chromium:
+# Checks that an HTML report of report/html_report.hpp renders in Debian's headless Chromium:
 #   1. --dump-dom after load: body must carry data-images-ok="true" (the report's inline
 #      script sets it when every <img> decoded and every <svg> has a non-empty box);
 #   2. --screenshot at 1200 x 2000: the PNG must exist and be larger than a blank page.

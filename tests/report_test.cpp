@@ -18,17 +18,17 @@
 #include <string>
 #include <vector>
 
-#include "shading/base64.hpp"
-#include "shading/colour_error.hpp"
-#include "shading/error_statistics.hpp"
-#include "shading/heat_map.hpp"
-#include "shading/html_report.hpp"
-#include "shading/image.hpp"
-#include "shading/png_io.hpp"
-#include "shading/svg_plot.hpp"
-#include "spectral/colour_difference.hpp"
-#include "spectral/colour_models.hpp"
-#include "spectral/colour_space.hpp"
+#include "report/base64.hpp"
+#include "analysis/colour_error.hpp"
+#include "analysis/error_statistics.hpp"
+#include "report/heat_map.hpp"
+#include "report/html_report.hpp"
+#include "image/image.hpp"
+#include "image/png_io.hpp"
+#include "report/svg_plot.hpp"
+#include "spectral/colour/colour_difference.hpp"
+#include "spectral/colour/colour_models.hpp"
+#include "spectral/colour/colour_space.hpp"
 #include "spectral/errors.hpp"
 
 namespace specshade {

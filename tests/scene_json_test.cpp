@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "shading/metal_ior.hpp"
-#include "shading/scene_json.hpp"
+#include "shading/models/metal_ior.hpp"
+#include "shading/scene/scene_json.hpp"
 #include "spectral/datasets.hpp"
 #include "spectral/errors.hpp"
 #include "spectral/illuminants.hpp"

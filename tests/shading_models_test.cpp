@@ -5,10 +5,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "shading/metal.hpp"
-#include "shading/phong.hpp"
-#include "shading/spectral_grid.hpp"
-#include "shading/translucency.hpp"
+#include "shading/models/metal.hpp"
+#include "shading/models/phong.hpp"
+#include "shading/scene/spectral_grid.hpp"
+#include "shading/models/translucency.hpp"
 #include "spectral/datasets.hpp"
 #include "spectral/illuminants.hpp"
 

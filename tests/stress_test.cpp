@@ -32,14 +32,14 @@
 #include <string>
 #include <vector>
 
-#include "shading/fresnel.hpp"
-#include "shading/geometry.hpp"
-#include "shading/image.hpp"
-#include "shading/metal.hpp"
-#include "shading/microfacet.hpp"
-#include "shading/phong.hpp"
-#include "shading/spectral_grid.hpp"
-#include "shading/translucency.hpp"
+#include "shading/models/fresnel.hpp"
+#include "shading/models/geometry.hpp"
+#include "image/image.hpp"
+#include "shading/models/metal.hpp"
+#include "shading/models/microfacet.hpp"
+#include "shading/models/phong.hpp"
+#include "shading/scene/spectral_grid.hpp"
+#include "shading/models/translucency.hpp"
 
 namespace specshade {
 namespace {

@@ -1,5 +1,5 @@
-// Point rules for tristimulus integration (spectral/wavelength_rule.hpp,
-// spectral/gauss_quadrature.hpp): normalisation, agreement with TristimulusWeights and the
+// Point rules for tristimulus integration (spectral/integration/wavelength_rule.hpp,
+// spectral/integration/gauss_quadrature.hpp): normalisation, agreement with TristimulusWeights and the
 // spectral grid, ASTM E2022 / E308 consistency, and Gaussian quadrature's exactness for
 // polynomials of degree <= 2k - 1 on the discrete 1 nm measure (and its failure at 2k).
 #include <gtest/gtest.h>
@@ -9,15 +9,15 @@
 #include <random>
 #include <vector>
 
-#include "shading/spectral_grid.hpp"
+#include "shading/scene/spectral_grid.hpp"
 #include "spectral/cmfs.hpp"
 #include "spectral/datasets.hpp"
 #include "spectral/errors.hpp"
-#include "spectral/gauss_quadrature.hpp"
+#include "spectral/integration/gauss_quadrature.hpp"
 #include "spectral/illuminants.hpp"
 #include "spectral/sample_colours.hpp"
 #include "spectral/tristimulus.hpp"
-#include "spectral/wavelength_rule.hpp"
+#include "spectral/integration/wavelength_rule.hpp"
 
 namespace specshade {
 namespace {

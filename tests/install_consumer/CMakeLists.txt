@@ -4,3 +4,8 @@ project(specshade_consumer LANGUAGES CXX)
 find_package(specshade 0.1 REQUIRED)
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE specshade::spectral)
+# One source per installed header (written by cmake/test_install_consumer.cmake).
+if(HEADER_SOURCES)
+  add_library(installed_headers OBJECT ${HEADER_SOURCES})
+  target_link_libraries(installed_headers PRIVATE specshade::report)
+endif()

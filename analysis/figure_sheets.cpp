@@ -1,0 +1,67 @@
+#include "analysis/figure_sheets.hpp"
+
+#include <cmath>
+
+#include "image/contact_sheet.hpp"
+
+namespace specshade {
+
+namespace {
+
+std::vector<Eigen::Array3d> pixels_of(const ImageRGB& image) {
+  std::vector<Eigen::Array3d> pixels(image.pixel_count());
+  const float* data = image.data();
+  for (std::size_t i = 0; i < pixels.size(); ++i) pixels[i] = Eigen::Array3d(data[3 * i], data[3 * i + 1], data[3 * i + 2]);
+  return pixels;
+}
+
+ImageRGB image_of_bytes(int width, int height, const std::vector<std::uint8_t>& rgb8) {
+  ImageRGB image(width, height);
+  float* data = image.data();
+  for (std::size_t i = 0; i < rgb8.size(); ++i) data[i] = static_cast<float>(rgb8[i]) / 255.0f;
+  return image;
+}
+
+std::vector<std::uint8_t> bytes_of_image(const ImageRGB& image) {
+  std::vector<std::uint8_t> bytes(3 * image.pixel_count());
+  const float* data = image.data();
+  for (std::size_t i = 0; i < bytes.size(); ++i)
+    bytes[i] = static_cast<std::uint8_t>(std::lround(255.0f * std::clamp(data[i], 0.0f, 1.0f)));
+  return bytes;
+}
+
+}  // namespace
+
+ImageRGB displayed_image(const DisplayedRender& shown) { return image_of_bytes(shown.width, shown.height, shown.rgb8); }
+
+DisplayedRender display_render(const ImageRGB& cie_rgb, const DisplaySettings& settings) {
+  const auto pixels = pixels_of(cie_rgb);
+  if (settings.mode == DisplayMode::Paper) {
+    auto q = display_paper(pixels, cie_rgb.width(), cie_rgb.height(), settings.levels);
+    return {q.width, q.height, std::move(q.rgb8), q.clipped_pixels};
+  }
+  auto d = display_colorimetric(pixels, cie_rgb.width(), cie_rgb.height(), settings.display);
+  return {d.width, d.height, std::move(d.rgb8), d.out_of_gamut_pixels};
+}
+
+FigureSheet render_figure_sheet(const PaperFigure& figure, const RenderOptions& options,
+                                const DisplaySettings& settings) {
+  std::vector<ImageRGB> linear_tiles, display_tiles;
+  std::vector<std::string> labels;
+  std::size_t clipped = 0;
+  for (const FigureTile& tile : figure.tiles) {
+    Render r = render(tile.scene, options);
+    const DisplayedRender shown = display_render(r.cie_rgb, settings);
+    clipped += shown.clipped_pixels;
+    display_tiles.push_back(displayed_image(shown));
+    linear_tiles.push_back(std::move(r.cie_rgb));
+    labels.push_back(tile.label);
+  }
+  const Eigen::Array3f black = Eigen::Array3f::Zero(), white = Eigen::Array3f::Ones();
+  ImageRGB linear = compose_contact_sheet(linear_tiles, labels, figure.title, figure.columns, black, white);
+  const ImageRGB shown = compose_contact_sheet(display_tiles, labels, figure.title, figure.columns, black, white);
+  DisplayedRender display{shown.width(), shown.height(), bytes_of_image(shown), clipped};
+  return {std::move(linear), std::move(display), clipped};
+}
+
+}  // namespace specshade

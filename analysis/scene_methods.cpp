@@ -1,0 +1,176 @@
+#include "analysis/scene_methods.hpp"
+
+#include <algorithm>
+#include <functional>
+#include <memory>
+#include <optional>
+
+#include "analysis/colour_error.hpp"
+#include "analysis/error_statistics.hpp"
+#include "shading/render/renderer.hpp"
+#include "shading/scene/spectral_grid.hpp"
+#include "spectral/cmfs.hpp"
+#include "spectral/errors.hpp"
+#include "spectral/sample_colours.hpp"
+#include "spectral/integration/wavelength_rule.hpp"
+
+namespace specshade {
+
+namespace {
+
+// One method: the render options and, for brute force, the wavelength interval.
+struct SceneMethod {
+  std::string name;
+  MethodFamily family;
+  std::size_t parameter;
+  RenderOptions options;
+  double interval_nm = 0;  // > 0: the scene's wavelengths at this interval
+  Render run(const Scene& scene) const {
+    if (interval_nm <= 0) return render(scene, options);
+    Scene at = scene;
+    at.wavelengths.interval_nm = interval_nm;
+    return render(at, options);
+  }
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return percentile_linear(v, 50.0);
+}
+
+// Renders `runs` times; the median times per pixel of the whole render and of its set-up.
+struct Timed {
+  Render render;  // the last of the runs
+  double ns_per_pixel = 0, setup_ns = 0;
+};
+
+Timed timed(const std::function<Render(const Scene&)>& run, const Scene& scene, std::size_t runs) {
+  std::vector<double> totals, setups;
+  std::optional<Render> last;
+  for (std::size_t r = 0; r < std::max<std::size_t>(runs, 1); ++r) {
+    last.emplace(run(scene));
+    totals.push_back(last->setup_seconds + last->pixel_seconds);
+    setups.push_back(last->setup_seconds);
+  }
+  const double pixels = static_cast<double>(scene.width) * scene.height;
+  return {std::move(*last), median(totals) * 1e9 / pixels, median(setups) * 1e9};
+}
+
+ErrorStatistics delta_E00(const Render& reference, const Render& test) {
+  const DeltaEImage d = delta_E00_image(reference.cie_rgb, test.cie_rgb, cie_rgb_display_white_XYZ());
+  return error_statistics(d.delta_E, reference.coverage);
+}
+
+RenderOptions options(EvaluationPath path, const SceneMethodSettings& s) {
+  RenderOptions o;
+  o.path = path;
+  o.threads = s.threads;
+  o.delta_E00_tolerance = s.exact_tolerance;
+  o.seed = s.hero_seed;
+  return o;
+}
+
+Render brute_force(const Scene& scene, double interval_nm, const SceneMethodSettings& s) {
+  Scene at = scene;
+  at.wavelengths.interval_nm = interval_nm;
+  return render(at, options(EvaluationPath::Spectral, s));
+}
+
+std::vector<SceneMethod> scene_methods(const Scene& scene, const SceneMethodSettings& s) {
+  std::vector<SceneMethod> methods;
+  const double start = scene.wavelengths.start_nm, end = scene.wavelengths.end_nm;
+  const RenderOptions spectral = options(EvaluationPath::Spectral, s);
+  for (RGBLights lights : {RGBLights::White, RGBLights::Actual}) {
+    RenderOptions o = options(EvaluationPath::RGBShortcut, s);
+    o.rgb_lights = lights;
+    methods.push_back({"RGB shortcut (" + to_string(lights) + " lights)", MethodFamily::RGBShortcut, 0, o});
+  }
+  for (std::size_t interval : {1, 5, 10, 20})
+    methods.push_back({"brute force " + std::to_string(interval) + " nm", MethodFamily::BruteForce, interval, spectral,
+                       static_cast<double>(interval)});
+  // Point rules for r̄ḡb̄ as grids; built once here (their set-up is not per render).
+  auto rule_method = [&](const WavelengthRule& rule, MethodFamily family, std::size_t parameter) {
+    RenderOptions o = spectral;
+    o.grid = std::make_shared<const SpectralGrid>(rule.wavelengths_nm, rule.weights, rule.name);
+    methods.push_back({rule.name, family, parameter, o});
+  };
+  const MultiSpectralDistributions& rgb = cmfs_CIE1931_RGB();
+  const Eigen::RowVector3d l = CIE1931_RGB_luminance();
+  for (std::size_t interval : {10, 20})
+    rule_method(astm_e2022_rule(rgb, l, start, end, static_cast<double>(interval)), MethodFamily::ASTME2022, interval);
+  for (std::size_t k : {3, 4, 6, 8, 12, 16})
+    rule_method(gaussian_quadrature_rule(rgb, l, start, end, k, QuadratureWeight::AbsoluteLuminance),
+                MethodFamily::GaussianQuadrature, k);
+  for (int M : {1, 4, 16, 64}) {
+    RenderOptions o = spectral;
+    o.sampling = SpectralSampling::HeroWavelength;
+    o.hero_samples = M;
+    methods.push_back({"hero x" + std::to_string(M), MethodFamily::HeroWavelength, static_cast<std::size_t>(M), o});
+  }
+  for (int m : {3, 4, 6, 8, 12}) {
+    RenderOptions o = spectral;
+    o.sampling = SpectralSampling::LinearBasis;
+    o.basis_components = m;
+    methods.push_back({"Peercy m=" + std::to_string(m), MethodFamily::LinearBasis, static_cast<std::size_t>(m), o});
+  }
+  methods.push_back({"exact path", MethodFamily::ExactPath, 0, options(EvaluationPath::Exact, s)});
+  return methods;
+}
+
+Scene resized(Scene scene, int width, int height) {
+  if (width > 0) scene.width = width;
+  if (height > 0) scene.height = height;
+  return scene;
+}
+
+}  // namespace
+
+std::vector<MethodRow> evaluate_scene_methods(const Scene& scene_in, const SceneMethodSettings& settings) {
+  const Scene scene = resized(scene_in, settings.width, settings.height);
+  const Render reference = brute_force(scene, 1.0, settings);
+  std::vector<MethodRow> rows;
+  for (const SceneMethod& m : scene_methods(scene, settings)) {
+    const Timed t = timed([&m](const Scene& sc) { return m.run(sc); }, scene, settings.timing_runs);
+    const ErrorStatistics e = delta_E00(reference, t.render);
+    MethodRow row;
+    row.name = m.name;
+    row.family = m.family;
+    row.parameter = m.parameter;
+    row.ns_per_spectrum = t.ns_per_pixel;
+    row.setup_ns = t.setup_ns;
+    row.delta_E00_mean = e.mean;
+    row.delta_E00_p95 = e.p95;
+    row.delta_E00_max = e.max;
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+FigurePathRow evaluate_figure_paths(const PaperFigure& figure, const SceneMethodSettings& settings) {
+  FigurePathRow row;
+  row.figure = figure.id;
+  double rgb_ns = 0, exact_ns = 0, brute_ns = 0;
+  for (const FigureTile& tile : figure.tiles) {
+    const Scene& scene = tile.scene;
+    const double pixels = static_cast<double>(scene.width) * scene.height;
+    const Timed reference = timed([&](const Scene& sc) { return brute_force(sc, 1.0, settings); }, scene, settings.timing_runs);
+    const Timed rgb = timed([&](const Scene& sc) { return render(sc, options(EvaluationPath::RGBShortcut, settings)); }, scene,
+                            settings.timing_runs);
+    const Timed exact =
+        timed([&](const Scene& sc) { return render(sc, options(EvaluationPath::Exact, settings)); }, scene, settings.timing_runs);
+    row.pixels += static_cast<std::size_t>(pixels);
+    brute_ns += reference.ns_per_pixel * pixels;
+    rgb_ns += rgb.ns_per_pixel * pixels;
+    exact_ns += exact.ns_per_pixel * pixels;
+    row.rgb_delta_E00_max = std::max(row.rgb_delta_E00_max, delta_E00(reference.render, rgb.render).max);
+    row.exact_delta_E00_max = std::max(row.exact_delta_E00_max, delta_E00(reference.render, exact.render).max);
+  }
+  const double n = static_cast<double>(std::max<std::size_t>(row.pixels, 1));
+  row.rgb_ns_per_pixel = rgb_ns / n;
+  row.exact_ns_per_pixel = exact_ns / n;
+  row.brute_force_1nm_ns_per_pixel = brute_ns / n;
+  row.exact_over_rgb = row.exact_ns_per_pixel / row.rgb_ns_per_pixel;
+  return row;
+}
+
+}  // namespace specshade

@@ -1,0 +1,48 @@
+#pragma once
+// Run time against error of the evaluation paths and spectral sampling methods on a scene
+// (issue 5), against the brute force at 1 nm (the spectral path on 1 nm over the scene's
+// range). Each method renders the whole image; its time per pixel is the median over
+// repeated renders of (set-up + shading) / pixels, with the renderer's threads; ΔE00 over the
+// covered pixels (CIELAB relative to the display white E, as `specshade compare`).
+//
+// Methods: RGB shortcut with white lights (the paper's assumption) and with every light's own
+// spectrum; brute force 1, 5, 10, 20 nm; ASTM E2022 weights of illuminant E at 10 and 20 nm
+// (E308's interpolation of the sampled product); Gaussian quadrature with k wavelengths for
+// the weight |ȳ| (Meyer 1988; r̄ḡb̄ have negative lobes, see wavelength_rule.hpp); hero
+// wavelength with M samples of 4 (Wilkie et al. 2014); Peercy's linear basis of m
+// components; the exact path.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "analysis/colorchecker_methods.hpp"
+#include "analysis/paper_figures.hpp"
+#include "shading/scene/scene.hpp"
+
+namespace specshade {
+
+struct SceneMethodSettings {
+  int width = 0;   // the scene is rendered at this size (its camera kept); 0: its own
+  int height = 0;
+  std::size_t timing_runs = 5;  // median of this many renders per method (>= 1)
+  double exact_tolerance = 1e-3;
+  std::uint64_t hero_seed = 2014;
+  int threads = 0;  // 0: all cores
+};
+
+// Every method on the scene, rows in the order above. Throws what render() throws.
+std::vector<MethodRow> evaluate_scene_methods(const Scene& scene, const SceneMethodSettings& settings = {});
+
+// The exact path against the RGB shortcut on a paper figure (all its tiles rendered): times
+// per pixel, their ratio, and each path's max ΔE00 against 1 nm brute force.
+struct FigurePathRow {
+  std::string figure;
+  std::size_t pixels = 0;
+  double rgb_ns_per_pixel = 0, exact_ns_per_pixel = 0, brute_force_1nm_ns_per_pixel = 0;
+  double exact_over_rgb = 0;
+  double rgb_delta_E00_max = 0, exact_delta_E00_max = 0;
+};
+FigurePathRow evaluate_figure_paths(const PaperFigure& figure, const SceneMethodSettings& settings = {});
+
+}  // namespace specshade

@@ -1,0 +1,2 @@
+# specshade::report — self-contained HTML reports, SVG plots and ΔE heat maps.
+specshade_add_library(report PUBLIC specshade::analysis PRIVATE_HEADERS base64.hpp)

@@ -1,0 +1,430 @@
+#include "report/svg_plot.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <utility>
+
+#include "spectral/errors.hpp"
+
+namespace specshade {
+
+namespace {
+
+// matplotlib's "tab10" colours (the Tableau 10 palette).
+constexpr std::array<const char*, 10> kTab10 = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
+                                                "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
+
+std::string number(double value, const char* format = "%.2f") {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, format, value);
+  return buffer;
+}
+
+std::string tick_text(double value) {
+  if (std::abs(value) < 1e-12) value = 0.0;  // -0 and rounding residue of the tick loop
+  return number(value, "%.6g");
+}
+
+// Heckbert's nice number: 1, 2, 5 or 10 times a power of ten near x (> 0).
+double nice_number(double x, bool round) {
+  const double exponent = std::floor(std::log10(x));
+  const double fraction = x / std::pow(10.0, exponent);
+  double nice = 10.0;
+  if (round) {
+    if (fraction < 1.5) nice = 1.0;
+    else if (fraction < 3.0) nice = 2.0;
+    else if (fraction < 7.0) nice = 5.0;
+  } else {
+    if (fraction <= 1.0) nice = 1.0;
+    else if (fraction <= 2.0) nice = 2.0;
+    else if (fraction <= 5.0) nice = 5.0;
+  }
+  return nice * std::pow(10.0, exponent);
+}
+
+struct Axis {
+  double lo = 0.0;
+  double hi = 1.0;
+  bool log = false;
+  std::vector<double> ticks;
+
+  // Position of v in [0, 1] along the axis (outside for values outside the range).
+  double fraction(double v) const {
+    if (log) return (std::log10(v) - std::log10(lo)) / (std::log10(hi) - std::log10(lo));
+    return (v - lo) / (hi - lo);
+  }
+  bool drawable(double v) const { return std::isfinite(v) && (!log || v > 0.0); }
+};
+
+void check_range(const SvgRange& range, bool log, const char* which) {
+  if (!(std::isfinite(range.min) && std::isfinite(range.max) && range.min < range.max))
+    throw InvalidArgument(std::string("SVG plot: the ") + which + " range must be finite with min < max");
+  if (log && range.min <= 0.0)
+    throw InvalidArgument(std::string("SVG plot: the ") + which + " range of a log axis must be > 0");
+}
+
+// An axis over the data values (the drawable ones) or the given range.
+Axis make_axis(const std::vector<double>& data, const std::optional<SvgRange>& range, bool log, const char* which) {
+  Axis axis;
+  axis.log = log;
+  constexpr int kTargetTicks = 6;
+  if (range) {
+    check_range(*range, log, which);
+    axis.lo = range->min;
+    axis.hi = range->max;
+  } else {
+    double lo = std::numeric_limits<double>::infinity();
+    double hi = -lo;
+    for (double v : data)
+      if (axis.drawable(v) && std::abs(v) < 1e300) {
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+    if (lo > hi) {  // nothing to draw
+      lo = log ? 1.0 : 0.0;
+      hi = log ? 10.0 : 1.0;
+    }
+    if (log) {
+      lo = std::pow(10.0, std::floor(std::log10(lo)));
+      hi = std::pow(10.0, std::ceil(std::log10(hi)));
+      if (hi <= lo) hi = lo * 10.0;
+    } else {
+      if (hi - lo < 1e-12 * std::max(1.0, std::abs(lo))) {
+        lo -= std::max(0.5, std::abs(lo) * 0.1);
+        hi += std::max(0.5, std::abs(hi) * 0.1);
+      }
+      const double step = nice_number(nice_number(hi - lo, false) / (kTargetTicks - 1), true);
+      lo = std::floor(lo / step) * step;
+      hi = std::ceil(hi / step) * step;
+    }
+    axis.lo = lo;
+    axis.hi = hi;
+  }
+  const double eps = 1e-9;
+  if (log) {
+    const double decades = std::log10(axis.hi) - std::log10(axis.lo);
+    const int every = std::max(1, static_cast<int>(std::ceil(decades / 8.0)));
+    const bool minor = decades <= 2.0 + eps;
+    const int first = static_cast<int>(std::floor(std::log10(axis.lo)));
+    const int last = static_cast<int>(std::ceil(std::log10(axis.hi)));
+    for (int e = first; e <= last; ++e) {
+      const double decade = std::pow(10.0, e);
+      for (double m : {1.0, 2.0, 5.0}) {
+        if (m != 1.0 && !minor) continue;
+        if (m == 1.0 && (e - first) % every != 0) continue;
+        const double v = m * decade;
+        if (v >= axis.lo * (1 - eps) && v <= axis.hi * (1 + eps)) axis.ticks.push_back(v);
+      }
+    }
+    if (axis.ticks.empty()) axis.ticks = {axis.lo, axis.hi};
+  } else {
+    const double step = nice_number(nice_number(axis.hi - axis.lo, false) / (kTargetTicks - 1), true);
+    const double start = std::ceil(axis.lo / step - eps);
+    for (double k = start; k * step <= axis.hi + eps * step && axis.ticks.size() < 100; k += 1.0)
+      axis.ticks.push_back(k * step);
+  }
+  return axis;
+}
+
+void check_size(int width, int height) {
+  if (width < 160 || width > 4096 || height < 160 || height > 4096)
+    throw InvalidArgument("SVG plot: width and height must be 160..4096, not " + std::to_string(width) + " x " +
+                          std::to_string(height));
+}
+
+// The frame of a chart: margins, axes, labels; data go into a nested, clipping <svg>.
+class Chart {
+ public:
+  Chart(int width, int height, const std::string& title, Axis x, Axis y)
+      : width_(width), height_(height), x_(std::move(x)), y_(std::move(y)) {
+    top_ = title.empty() ? 16 : 40;
+    plot_w_ = width_ - left_ - right_;
+    plot_h_ = height_ - top_ - bottom_;
+    out_ += "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " + std::to_string(width_) + " " +
+            std::to_string(height_) + "\" width=\"" + std::to_string(width_) + "\" height=\"" +
+            std::to_string(height_) + "\" font-family=\"sans-serif\" font-size=\"12\">\n";
+    out_ += "<rect width=\"" + std::to_string(width_) + "\" height=\"" + std::to_string(height_) +
+            "\" fill=\"#ffffff\"/>\n";
+    if (!title.empty())
+      out_ += "<text x=\"" + number(width_ / 2.0) + "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\" " +
+              "font-weight=\"bold\">" + xml_escape(title) + "</text>\n";
+  }
+
+  // Local coordinates inside the plot area.
+  double px(double v) const { return x_.fraction(v) * plot_w_; }
+  double py(double v) const { return (1.0 - y_.fraction(v)) * plot_h_; }
+  int plot_width() const { return plot_w_; }
+  int plot_height() const { return plot_h_; }
+  const Axis& x_axis() const { return x_; }
+  const Axis& y_axis() const { return y_; }
+
+  void axes(const std::string& x_label, const std::string& y_label) {
+    out_ += "<g stroke=\"#dddddd\" stroke-width=\"1\">\n";
+    for (double t : x_.ticks) {
+      const std::string x = number(left_ + px(t));
+      out_ += "<line x1=\"" + x + "\" y1=\"" + std::to_string(top_) + "\" x2=\"" + x + "\" y2=\"" +
+              std::to_string(top_ + plot_h_) + "\"/>\n";
+    }
+    for (double t : y_.ticks) {
+      const std::string y = number(top_ + py(t));
+      out_ += "<line x1=\"" + std::to_string(left_) + "\" y1=\"" + y + "\" x2=\"" + std::to_string(left_ + plot_w_) +
+              "\" y2=\"" + y + "\"/>\n";
+    }
+    out_ += "</g>\n";
+    out_ += "<g stroke=\"#333333\" stroke-width=\"1\">\n";
+    for (double t : x_.ticks) {
+      const std::string x = number(left_ + px(t));
+      out_ += "<line x1=\"" + x + "\" y1=\"" + std::to_string(top_ + plot_h_) + "\" x2=\"" + x + "\" y2=\"" +
+              std::to_string(top_ + plot_h_ + 5) + "\"/>\n";
+    }
+    for (double t : y_.ticks) {
+      const std::string y = number(top_ + py(t));
+      out_ += "<line x1=\"" + std::to_string(left_ - 5) + "\" y1=\"" + y + "\" x2=\"" + std::to_string(left_) +
+              "\" y2=\"" + y + "\"/>\n";
+    }
+    out_ += "</g>\n<g fill=\"#222222\">\n";
+    for (double t : x_.ticks)
+      out_ += "<text x=\"" + number(left_ + px(t)) + "\" y=\"" + std::to_string(top_ + plot_h_ + 18) +
+              "\" text-anchor=\"middle\">" + xml_escape(tick_text(t)) + "</text>\n";
+    for (double t : y_.ticks)
+      out_ += "<text x=\"" + std::to_string(left_ - 8) + "\" y=\"" + number(top_ + py(t) + 4.0) +
+              "\" text-anchor=\"end\">" + xml_escape(tick_text(t)) + "</text>\n";
+    if (!x_label.empty())
+      out_ += "<text x=\"" + number(left_ + plot_w_ / 2.0) + "\" y=\"" + std::to_string(height_ - 10) +
+              "\" text-anchor=\"middle\">" + xml_escape(x_label) + "</text>\n";
+    if (!y_label.empty())
+      out_ += "<text transform=\"translate(16 " + number(top_ + plot_h_ / 2.0) +
+              ") rotate(-90)\" text-anchor=\"middle\">" + xml_escape(y_label) + "</text>\n";
+    out_ += "</g>\n";
+  }
+
+  void begin_data() {
+    out_ += "<svg x=\"" + std::to_string(left_) + "\" y=\"" + std::to_string(top_) + "\" width=\"" +
+            std::to_string(plot_w_) + "\" height=\"" + std::to_string(plot_h_) + "\" viewBox=\"0 0 " +
+            std::to_string(plot_w_) + " " + std::to_string(plot_h_) + "\" overflow=\"hidden\">\n";
+  }
+  void end_data() { out_ += "</svg>\n"; }
+
+  void raw(const std::string& text) { out_ += text; }
+
+  void legend(const std::vector<std::pair<std::string, std::string>>& entries) {
+    if (entries.empty()) return;
+    std::size_t longest = 0;
+    for (const auto& entry : entries) longest = std::max(longest, entry.first.size());
+    const double w = 36.0 + 7.0 * static_cast<double>(std::min<std::size_t>(longest, 40));
+    const double h = 8.0 + 18.0 * static_cast<double>(entries.size());
+    const double x0 = left_ + plot_w_ - w - 8.0;
+    const double y0 = top_ + 8.0;
+    out_ += "<g class=\"legend\">\n<rect x=\"" + number(x0) + "\" y=\"" + number(y0) + "\" width=\"" + number(w) +
+            "\" height=\"" + number(h) + "\" fill=\"#ffffff\" fill-opacity=\"0.85\" stroke=\"#999999\"/>\n";
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      const double y = y0 + 4.0 + 18.0 * static_cast<double>(i) + 9.0;
+      out_ += "<line x1=\"" + number(x0 + 6) + "\" y1=\"" + number(y) + "\" x2=\"" + number(x0 + 26) + "\" y2=\"" +
+              number(y) + "\" stroke=\"" + xml_escape(entries[i].second) + "\" stroke-width=\"2\"/>\n";
+      out_ += "<text x=\"" + number(x0 + 32) + "\" y=\"" + number(y + 4) + "\">" + xml_escape(entries[i].first) +
+              "</text>\n";
+    }
+    out_ += "</g>\n";
+  }
+
+  std::string finish() {
+    out_ += "<rect x=\"" + std::to_string(left_) + "\" y=\"" + std::to_string(top_) + "\" width=\"" +
+            std::to_string(plot_w_) + "\" height=\"" + std::to_string(plot_h_) +
+            "\" fill=\"none\" stroke=\"#333333\"/>\n</svg>\n";
+    return std::move(out_);
+  }
+
+ private:
+  int width_;
+  int height_;
+  Axis x_;
+  Axis y_;
+  int left_ = 72;
+  int right_ = 24;
+  int top_ = 40;
+  int bottom_ = 52;
+  int plot_w_ = 0;
+  int plot_h_ = 0;
+  std::string out_;
+};
+
+std::string polyline(const std::vector<std::pair<double, double>>& points, const std::string& colour,
+                     const std::string& extra = "") {
+  if (points.size() == 1)
+    return "<circle cx=\"" + number(points[0].first) + "\" cy=\"" + number(points[0].second) +
+           "\" r=\"2.5\" fill=\"" + xml_escape(colour) + "\"/>\n";
+  std::string out = "<polyline fill=\"none\" stroke=\"" + xml_escape(colour) + "\" stroke-width=\"1.8\"" + extra +
+                    " points=\"";
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (i > 0) out += ' ';
+    out += number(points[i].first) + "," + number(points[i].second);
+  }
+  return out + "\"/>\n";
+}
+
+// Pixel coordinates are kept within +-1e6 of the plot so that far-off data stay finite and
+// clip correctly.
+double clamp_px(double v) { return std::clamp(v, -1e6, 1e6); }
+
+}  // namespace
+
+std::string xml_escape(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&#39;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string svg_histogram(std::span<const double> values, int bins, double max_value, const SvgPlotStyle& style) {
+  check_size(style.width, style.height);
+  if (bins < 1 || bins > 10000) throw InvalidArgument("svg_histogram: bins must be 1..10000");
+  if (!(std::isfinite(max_value) && max_value > 0.0))
+    throw InvalidArgument("svg_histogram: the maximum value must be finite and > 0");
+  std::vector<double> counts(static_cast<std::size_t>(bins), 0.0);
+  std::size_t above = 0;
+  std::size_t below = 0;
+  const double bin_width = max_value / bins;
+  for (double v : values) {
+    if (std::isnan(v)) continue;
+    if (v > max_value) ++above;
+    if (v < 0.0) ++below;
+    const double position = std::clamp(v / bin_width, 0.0, static_cast<double>(bins - 1));
+    counts[static_cast<std::size_t>(position)] += 1.0;
+  }
+  const double highest = *std::max_element(counts.begin(), counts.end());
+  std::optional<SvgRange> y_range;
+  if (style.log_y) y_range = SvgRange{1.0, std::pow(10.0, std::ceil(std::log10(std::max(highest, 1.0)) + 1e-12))};
+  if (style.log_y && y_range->max <= 1.0) y_range->max = 10.0;
+  std::vector<double> y_data = {0.0, std::max(highest, 1.0)};
+  Chart chart(style.width, style.height, style.title, make_axis({}, SvgRange{0.0, max_value}, false, "x"),
+              make_axis(y_data, y_range, style.log_y, "y"));
+  std::string x_label = style.x_label;
+  if (above > 0) x_label += " (last bin: " + std::to_string(above) + " values > " + tick_text(max_value) + ")";
+  if (below > 0) x_label += " (first bin: " + std::to_string(below) + " values < 0)";
+  chart.axes(x_label, style.y_label);
+  chart.begin_data();
+  std::string bars = "<g fill=\"" + xml_escape(style.colour) + "\">\n";
+  for (int i = 0; i < bins; ++i) {
+    const double count = counts[static_cast<std::size_t>(i)];
+    if (count <= 0.0) continue;
+    const double x0 = chart.px(i * bin_width);
+    const double x1 = chart.px((i + 1) * bin_width);
+    const double y = clamp_px(chart.py(count));
+    const double bottom = static_cast<double>(chart.plot_height());
+    bars += "<rect x=\"" + number(x0) + "\" y=\"" + number(y) + "\" width=\"" + number(std::max(x1 - x0, 0.5)) +
+            "\" height=\"" + number(std::max(bottom - y, 0.0)) + "\"/>\n";
+  }
+  chart.raw(bars + "</g>\n");
+  chart.end_data();
+  return chart.finish();
+}
+
+std::string svg_line_plot(const std::vector<SvgSeries>& series, const SvgAxes& axes) {
+  check_size(axes.width, axes.height);
+  std::vector<double> xs;
+  std::vector<double> ys;
+  for (const SvgSeries& s : series) {
+    if (s.x.size() != s.y.size())
+      throw InvalidArgument("svg_line_plot: series '" + s.name + "' has " + std::to_string(s.x.size()) +
+                            " x values and " + std::to_string(s.y.size()) + " y values");
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      const bool ok_x = std::isfinite(s.x[i]) && (!axes.log_x || s.x[i] > 0.0);
+      const bool ok_y = std::isfinite(s.y[i]) && (!axes.log_y || s.y[i] > 0.0);
+      if (ok_x && ok_y) {
+        xs.push_back(s.x[i]);
+        ys.push_back(s.y[i]);
+      }
+    }
+  }
+  Chart chart(axes.width, axes.height, axes.title, make_axis(xs, axes.x_range, axes.log_x, "x"),
+              make_axis(ys, axes.y_range, axes.log_y, "y"));
+  chart.axes(axes.x_label, axes.y_label);
+  chart.begin_data();
+  std::vector<std::pair<std::string, std::string>> legend;
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const SvgSeries& s = series[k];
+    const std::string colour = s.colour.empty() ? kTab10[k % kTab10.size()] : s.colour;
+    legend.emplace_back(s.name, colour);
+    std::string group = "<g class=\"series\">\n";
+    if (!s.name.empty()) group += "<title>" + xml_escape(s.name) + "</title>\n";
+    std::vector<std::pair<double, double>> run;
+    for (std::size_t i = 0; i <= s.x.size(); ++i) {
+      const bool ok = i < s.x.size() && chart.x_axis().drawable(s.x[i]) && chart.y_axis().drawable(s.y[i]);
+      if (ok) {
+        run.emplace_back(clamp_px(chart.px(s.x[i])), clamp_px(chart.py(s.y[i])));
+      } else if (!run.empty()) {
+        group += polyline(run, colour);
+        run.clear();
+      }
+    }
+    chart.raw(group + "</g>\n");
+  }
+  chart.end_data();
+  if (axes.legend) {
+    std::erase_if(legend, [](const auto& entry) { return entry.first.empty(); });
+    chart.legend(legend);
+  }
+  return chart.finish();
+}
+
+std::string svg_scatter_plot(const std::vector<SvgPoint>& points, const SvgAxes& axes, bool pareto_front) {
+  check_size(axes.width, axes.height);
+  std::vector<double> xs;
+  std::vector<double> ys;
+  std::vector<const SvgPoint*> drawn;
+  for (const SvgPoint& p : points) {
+    const bool ok_x = std::isfinite(p.x) && (!axes.log_x || p.x > 0.0);
+    const bool ok_y = std::isfinite(p.y) && (!axes.log_y || p.y > 0.0);
+    if (!ok_x || !ok_y) continue;
+    xs.push_back(p.x);
+    ys.push_back(p.y);
+    drawn.push_back(&p);
+  }
+  Chart chart(axes.width, axes.height, axes.title, make_axis(xs, axes.x_range, axes.log_x, "x"),
+              make_axis(ys, axes.y_range, axes.log_y, "y"));
+  chart.axes(axes.x_label, axes.y_label);
+  chart.begin_data();
+  if (pareto_front && !drawn.empty()) {
+    std::vector<const SvgPoint*> sorted = drawn;
+    std::sort(sorted.begin(), sorted.end(),
+              [](const SvgPoint* a, const SvgPoint* b) { return a->x < b->x || (a->x == b->x && a->y < b->y); });
+    std::vector<std::pair<double, double>> front;
+    double best_y = std::numeric_limits<double>::infinity();
+    for (const SvgPoint* p : sorted)
+      if (p->y < best_y) {
+        best_y = p->y;
+        front.emplace_back(clamp_px(chart.px(p->x)), clamp_px(chart.py(p->y)));
+      }
+    chart.raw("<g class=\"pareto-front\">\n" + polyline(front, "#888888", " stroke-dasharray=\"5 4\"") + "</g>\n");
+  }
+  std::string dots = "<g class=\"points\">\n";
+  for (const SvgPoint* p : drawn) {
+    const double x = clamp_px(chart.px(p->x));
+    const double y = clamp_px(chart.py(p->y));
+    const std::string colour = p->colour.empty() ? kTab10[0] : p->colour;
+    dots += "<circle cx=\"" + number(x) + "\" cy=\"" + number(y) + "\" r=\"4\" fill=\"" + xml_escape(colour) +
+            "\" stroke=\"#ffffff\" stroke-width=\"0.8\"/>\n";
+    if (!p->label.empty()) {
+      const bool right_half = x > chart.plot_width() * 0.7;
+      dots += "<text x=\"" + number(right_half ? x - 6 : x + 6) + "\" y=\"" + number(y - 6) + "\" font-size=\"11\"" +
+              (right_half ? " text-anchor=\"end\"" : "") + ">" + xml_escape(p->label) + "</text>\n";
+    }
+  }
+  chart.raw(dots + "</g>\n");
+  chart.end_data();
+  return chart.finish();
+}
+
+}  // namespace specshade

@@ -1,0 +1,53 @@
+#pragma once
+// Integrals over λ of Fresnel-weighted spectra as functions of one angle,
+//   G_k(c) = ∫ c̄(λ) F(λ, c) W_k(λ) dλ,   c = cos θ = V·H in [0, 1], k = 0 .. K−1,
+// tabulated once per metal for all its lights at once (F(λ, c) is evaluated once per node and
+// integrated against every W_k), so that a pixel costs an interpolation instead of a Fresnel
+// evaluation per wavelength (issue 5: the exact path). W_k is light k, times the transmission
+// of any filter in front.
+//
+// Nodes are uniform in u = √c (denser towards grazing incidence, where eq. (19) for a
+// large index has its narrow Brewster-like dip); values between nodes by 4-point Lagrange
+// (cubic) interpolation in u. The table doubles its intervals until, at every interval
+// midpoint and for every k, the interpolation error is at most relative_tolerance × Y_k(c_mid)
+// in each channel (Y_k the luminance of the exact G_k, floored at 1e-12 of its largest node
+// luminance).
+
+#include <Eigen/Core>
+#include <functional>
+#include <vector>
+
+#include "shading/scene/spectral_grid.hpp"
+
+namespace specshade {
+
+class FresnelIntegralTable {
+ public:
+  using Values = Eigen::Matrix<double, 3, Eigen::Dynamic>;  // column k: G_k
+
+  FresnelIntegralTable() = default;
+
+  // exact(c) returns the K columns G_k(c) (K >= 1, the same every call). Starts with 8
+  // intervals; stops at max_intervals even if the tolerance is not met
+  // (achieved_relative_error() then says what was reached). Throws InvalidArgument for a
+  // tolerance that is not positive and finite or an empty result.
+  static FresnelIntegralTable build(const std::function<Values(double cos_theta)>& exact, double relative_tolerance,
+                                    int max_intervals = 1 << 14);
+
+  // G_k(c), c clamped to [0, 1] (NaN counts as 0, grazing).
+  RGB operator()(double cos_theta, Eigen::Index k = 0) const;
+
+  Eigen::Index outputs() const { return nodes_.empty() ? 0 : nodes_.front().cols(); }
+  int intervals() const { return intervals_; }
+  int evaluations() const { return evaluations_; }  // calls of exact() while building
+  // The largest midpoint error divided by its luminance floor, from the last check.
+  double achieved_relative_error() const { return achieved_relative_error_; }
+
+ private:
+  int intervals_ = 0;
+  int evaluations_ = 0;
+  double achieved_relative_error_ = 0;
+  std::vector<Values> nodes_;  // G at u_i = i / intervals, i = 0 .. intervals
+};
+
+}  // namespace specshade

@@ -1,0 +1,185 @@
+#include "spectral/integration/wavelength_rule.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "spectral/integration/astm_e2022.hpp"
+#include "spectral/errors.hpp"
+#include "spectral/integration/gauss_quadrature.hpp"
+#include "spectral/tristimulus.hpp"
+
+namespace specshade {
+
+namespace {
+
+std::string format_nm(double value) {
+  std::string s = std::to_string(value);
+  s.erase(s.find_last_not_of('0') + 1);
+  if (!s.empty() && s.back() == '.') s.pop_back();
+  return s;
+}
+
+void check_cmfs(const MultiSpectralDistributions& cmfs, const Eigen::RowVector3d& luminance_row, const std::string& who) {
+  if (cmfs.channel_count() != 3)
+    throw InvalidArgument(who + ": colour-matching functions '" + cmfs.name() + "' have " +
+                          std::to_string(cmfs.channel_count()) + " channels, expected 3");
+  if (!luminance_row.allFinite()) throw InvalidArgument(who + ": non-finite luminance row");
+}
+
+void check_range(double start_nm, double end_nm, const std::string& who) {
+  if (!std::isfinite(start_nm) || !std::isfinite(end_nm) || !(start_nm < end_nm))
+    throw InvalidArgument(who + ": range [" + format_nm(start_nm) + ", " + format_nm(end_nm) +
+                          "] nm is not finite and increasing");
+}
+
+bool is_whole(double value) { return std::abs(value - std::round(value)) <= 1e-9; }
+
+void check_whole_nm(double start_nm, double end_nm, const std::string& who) {
+  check_range(start_nm, end_nm, who);
+  if (!is_whole(start_nm) || !is_whole(end_nm))
+    throw InvalidArgument(who + ": range [" + format_nm(start_nm) + ", " + format_nm(end_nm) +
+                          "] nm must start and end on whole nanometres (the 1 nm tables)");
+}
+
+std::vector<double> wavelengths_1nm(double start_nm, double end_nm) {
+  return SpectralShape{std::round(start_nm), std::round(end_nm), 1.0}.wavelengths_nm();
+}
+
+// Scales W so that l · W · 1 = 1 (the white of the rule: E, or R ≡ 1 when the illuminant is in W).
+Eigen::Matrix3Xd normalised(Eigen::Matrix3Xd W, const Eigen::RowVector3d& luminance_row, const std::string& who) {
+  const double white = luminance_row * W.rowwise().sum();
+  if (!std::isfinite(white) || !(white > 0.0))
+    throw InvalidArgument(who + ": the white has luminance " + std::to_string(white) +
+                          " (not positive: range outside the colour-matching functions?)");
+  W /= white;
+  return W;
+}
+
+// CMF values at the nodes (nodes x 3): the table's rows when every node is one of its
+// wavelengths (what any interpolation returns there, at a fraction of the cost of building the
+// interpolation matrix), else resampled with the table's interpolation and extrapolation.
+Eigen::MatrixXd cmfs_at(const MultiSpectralDistributions& cmfs, const std::vector<double>& nodes) {
+  const auto& w = cmfs.wavelengths_nm();
+  Eigen::MatrixXd values(static_cast<Eigen::Index>(nodes.size()), cmfs.values().cols());
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const auto it = std::lower_bound(w.begin(), w.end(), nodes[i]);
+    if (it == w.end() || *it != nodes[i]) return cmfs.resampled(nodes).values();
+    values.row(static_cast<Eigen::Index>(i)) = cmfs.values().row(it - w.begin());
+  }
+  return values;
+}
+
+}  // namespace
+
+Eigen::Vector3d integrate(const WavelengthRule& rule, std::span<const double> values_at_nodes) {
+  if (values_at_nodes.size() != rule.wavelengths_nm.size() ||
+      static_cast<std::size_t>(rule.weights.cols()) != rule.wavelengths_nm.size())
+    throw InvalidArgument("integrate '" + rule.name + "': " + std::to_string(values_at_nodes.size()) + " values for " +
+                          std::to_string(rule.wavelengths_nm.size()) + " nodes (" +
+                          std::to_string(rule.weights.cols()) + " weight columns)");
+  const Eigen::Map<const Eigen::VectorXd> v(values_at_nodes.data(), static_cast<Eigen::Index>(values_at_nodes.size()));
+  return rule.weights * v;
+}
+
+Eigen::Vector3d integrate(const WavelengthRule& rule, const SpectralDistribution& spectrum) {
+  return integrate(rule, spectrum.sample(rule.wavelengths_nm));
+}
+
+Eigen::MatrixXd cmfs_1nm(const MultiSpectralDistributions& cmfs, double start_nm, double end_nm) {
+  check_whole_nm(start_nm, end_nm, "cmfs_1nm");
+  return cmfs_at(cmfs, wavelengths_1nm(start_nm, end_nm));
+}
+
+WavelengthRule brute_force_rule(const MultiSpectralDistributions& cmfs, const Eigen::RowVector3d& luminance_row,
+                                double start_nm, double end_nm, double interval_nm) {
+  const std::string who = "brute_force_rule";
+  check_cmfs(cmfs, luminance_row, who);
+  check_range(start_nm, end_nm, who);
+  const SpectralShape shape{start_nm, end_nm, interval_nm};
+  shape.validate();
+  WavelengthRule rule;
+  rule.name = "brute force " + format_nm(interval_nm) + " nm";
+  rule.wavelengths_nm = shape.wavelengths_nm();
+  // CIE 015:2018 eq. 7.1-7.3 as a sum: X = k Σ S(λ) x̄(λ) Δλ.
+  const Eigen::Matrix3Xd W = cmfs_at(cmfs, rule.wavelengths_nm).transpose() * interval_nm;
+  rule.weights = normalised(W, luminance_row, who);
+  return rule;
+}
+
+WavelengthRule astm_e2022_rule(const MultiSpectralDistributions& cmfs, const Eigen::RowVector3d& luminance_row,
+                               double start_nm, double end_nm, double interval_nm,
+                               const SpectralDistribution* illuminant) {
+  const std::string who = "astm_e2022_rule";
+  check_cmfs(cmfs, luminance_row, who);
+  check_whole_nm(start_nm, end_nm, who);
+  const double width_nm = std::round(end_nm) - std::round(start_nm);
+  if (!std::isfinite(interval_nm) || !is_whole(interval_nm) || interval_nm < 2.0 ||
+      !is_whole(width_nm / std::round(interval_nm)))
+    throw InvalidArgument(who + ": interval " + format_nm(interval_nm) + " nm must be a whole number >= 2 dividing " +
+                          format_nm(width_nm) + " nm");
+  const auto interval = static_cast<std::size_t>(std::llround(interval_nm));
+  const Eigen::MatrixXd c = cmfs_1nm(cmfs, start_nm, end_nm);
+  Eigen::VectorXd S = Eigen::VectorXd::Ones(c.rows());
+  if (illuminant != nullptr) {
+    const auto values = illuminant->sample(wavelengths_1nm(start_nm, end_nm));
+    S = Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+  }
+  WavelengthRule rule;
+  rule.name = "ASTM E2022 " + format_nm(interval_nm) + " nm";
+  if (illuminant != nullptr) rule.name.append(" (" + illuminant->name() + ")");
+  rule.wavelengths_nm = SpectralShape{std::round(start_nm), std::round(end_nm), std::round(interval_nm)}.wavelengths_nm();
+  rule.weights = normalised(tristimulus_weighting_factors_ASTME2022(c, S, interval).transpose(), luminance_row, who);
+  return rule;
+}
+
+WavelengthRule astm_e308_rule(const MultiSpectralDistributions& cmfs, const Eigen::RowVector3d& luminance_row,
+                              const SpectralDistribution& illuminant, double start_nm, double end_nm,
+                              double interval_nm) {
+  check_range(start_nm, end_nm, "astm_e308_rule");
+  const SpectralShape shape{start_nm, end_nm, interval_nm};
+  const TristimulusWeights tw = tristimulus_weights(cmfs, luminance_row, &illuminant, TristimulusMethod::ASTME308, shape);
+  WavelengthRule rule;
+  rule.name = "ASTM E308 " + format_nm(interval_nm) + " nm";
+  rule.wavelengths_nm = shape.wavelengths_nm();
+  rule.weights = tw.matrix / 100.0;  // E308's perfect diffuser Y = 100 -> luminance 1
+  return rule;
+}
+
+WavelengthRule gaussian_quadrature_rule(const MultiSpectralDistributions& cmfs, const Eigen::RowVector3d& luminance_row,
+                                        double start_nm, double end_nm, std::size_t k, QuadratureWeight weight) {
+  const std::string who = "gaussian_quadrature_rule";
+  check_cmfs(cmfs, luminance_row, who);
+  check_whole_nm(start_nm, end_nm, who);
+  const std::vector<double> grid = wavelengths_1nm(start_nm, end_nm);
+  const Eigen::MatrixXd c = cmfs_1nm(cmfs, start_nm, end_nm);
+  // w(λ_j) on the 1 nm grid: the measure of the quadrature.
+  std::vector<double> w(grid.size());
+  for (std::size_t j = 0; j < grid.size(); ++j) {
+    const auto row = static_cast<Eigen::Index>(j);
+    w[j] = weight == QuadratureWeight::SumOfAbsoluteChannels ? c.row(row).cwiseAbs().sum()
+                                                             : std::abs(luminance_row.dot(c.row(row)));
+  }
+  const QuadratureRule quadrature = gauss_quadrature_discrete(grid, w, k);
+
+  WavelengthRule rule;
+  rule.name = "Gauss k=" + std::to_string(k);
+  rule.wavelengths_nm = quadrature.nodes;
+  Eigen::Matrix3Xd W(3, static_cast<Eigen::Index>(k));
+  for (std::size_t i = 0; i < k; ++i) {
+    // c̄ and w at the node, linear in the 1 nm tables (the continuous extension of the measure).
+    const double x = quadrature.nodes[i] - grid.front();
+    const auto j0 = std::min(static_cast<std::size_t>(std::floor(x)), grid.size() - 2);
+    const double f = x - static_cast<double>(j0);
+    const auto r0 = static_cast<Eigen::Index>(j0);
+    const Eigen::RowVector3d c_node = (1.0 - f) * c.row(r0) + f * c.row(r0 + 1);
+    const double w_node = (1.0 - f) * w[j0] + f * w[j0 + 1];
+    if (!(w_node > 0.0))
+      throw InvalidArgument(who + ": the weight function vanishes at the node " + format_nm(quadrature.nodes[i]) + " nm");
+    W.col(static_cast<Eigen::Index>(i)) = quadrature.weights[i] * c_node.transpose() / w_node;  // × Δλ = 1 nm
+  }
+  rule.weights = normalised(W, luminance_row, who);
+  return rule;
+}
+
+}  // namespace specshade

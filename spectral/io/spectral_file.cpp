@@ -1,0 +1,80 @@
+#include "spectral/io/spectral_file.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "spectral/io/cgats_reader.hpp"
+#include "spectral/io/csv_reader.hpp"
+#include "spectral/errors.hpp"
+
+namespace specshade {
+
+namespace {
+
+std::string lower_extension(std::string_view path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+// The first whitespace-separated word of a line.
+std::string_view first_word(std::string_view line) {
+  const auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
+  std::size_t begin = 0;
+  while (begin < line.size() && is_space(line[begin])) ++begin;
+  std::size_t end = begin;
+  while (end < line.size() && !is_space(line[end])) ++end;
+  return line.substr(begin, end - begin);
+}
+
+// CGATS.17 structure keywords (ISO 28178 clause 5) at the start of a line, or a first line
+// naming CGATS.
+bool looks_like_cgats(std::string_view text) {
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 BOM
+  bool first = true;
+  while (!text.empty()) {
+    const std::size_t newline = text.find('\n');
+    const std::string_view line = text.substr(0, newline);
+    text = newline == std::string_view::npos ? std::string_view() : text.substr(newline + 1);
+    const std::string_view word = first_word(line);
+    if (word.empty() || word.front() == '#') continue;
+    if (first && word.substr(0, 5) == "CGATS") return true;
+    first = false;
+    for (std::string_view keyword :
+         {"BEGIN_DATA_FORMAT", "END_DATA_FORMAT", "BEGIN_DATA", "NUMBER_OF_FIELDS", "NUMBER_OF_SETS"})
+      if (word == keyword) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+SpectralFileFormat detect_spectral_file_format(std::string_view path, std::string_view text) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".csv") return SpectralFileFormat::Csv;
+  for (const char* cgats : {".sp", ".ti1", ".ti2", ".ti3", ".cgats", ".cgt"})
+    if (ext == cgats) return SpectralFileFormat::Cgats;
+  return looks_like_cgats(text) ? SpectralFileFormat::Cgats : SpectralFileFormat::Csv;
+}
+
+SpectralTable read_spectral_text(std::string_view text, const std::string& source_name) {
+  if (detect_spectral_file_format(source_name, text) == SpectralFileFormat::Cgats)
+    return read_cgats_text(text, source_name);
+  return read_spectral_csv_text(text, source_name);
+}
+
+SpectralTable read_spectral_file(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) throw ParseError(path, 0, "cannot open file for reading");
+  std::ifstream input(path, std::ios::binary);
+  if (!input) throw ParseError(path, 0, "cannot open file for reading");
+  std::ostringstream contents;
+  contents << input.rdbuf();
+  if (input.bad()) throw ParseError(path, 0, "cannot open file for reading");
+  return read_spectral_text(contents.view(), path);  // parsed in place, not copied
+}
+
+}  // namespace specshade
