@@ -8,7 +8,6 @@
 #include <sstream>
 
 #include "shading/models/fresnel.hpp"
-#include "shading/models/geometry.hpp"
 #include "shading/models/metal_ior.hpp"
 #include "spectral/colour/chromatic_adaptation.hpp"
 #include "spectral/cmfs.hpp"
@@ -105,25 +104,21 @@ std::vector<FresnelAngleCurve> metal_fresnel_atlas(const std::vector<std::string
   curves.reserve(metals.size() * illuminants.size() * 4);
   for (const auto& metal : metals) {
     const MultiSpectralDistributions nk = metal_ior(metal);
-    const std::vector<double> n = nk.channel("n").sample(wavelengths);
-    const std::vector<double> k = nk.channel("k").sample(wavelengths);
+    const std::vector<double> n_samples = nk.channel("n").sample(wavelengths);
+    const std::vector<double> k_samples = nk.channel("k").sample(wavelengths);
+    const Eigen::VectorXd n = Eigen::Map<const Eigen::VectorXd>(n_samples.data(), bands);
+    const Eigen::VectorXd k = Eigen::Map<const Eigen::VectorXd>(k_samples.data(), bands);
     Eigen::VectorXd R(bands);
-    for (Eigen::Index b = 0; b < bands; ++b) {
-      const auto i = static_cast<std::size_t>(b);
-      R(b) = fresnel(FresnelModel::NormalIncidence, 1.0, n[i], k[i]);
-    }
+    for (Eigen::Index b = 0; b < bands; ++b) R(b) = normal_incidence_reflectance(n(b), k(b));
     // F(λ, θ) of the angle-dependent spectral forms, one column per angle, once per metal.
     Eigen::MatrixXd exact(bands, angle_count), eq19(bands, angle_count), schlick(bands, angle_count);
-    Eigen::VectorXd schlick_weight(angle_count);  // (1 − cos θ)⁵ of schlick-rgb
+    std::vector<double> cos_theta(angles.size());
     for (Eigen::Index a = 0; a < angle_count; ++a) {
       const double c = std::cos(angles[static_cast<std::size_t>(a)] * std::numbers::pi / 180.0);
-      schlick_weight(a) = std::pow(1.0 - clamp_cosine(c), 5.0);
-      for (Eigen::Index b = 0; b < bands; ++b) {
-        const auto i = static_cast<std::size_t>(b);
-        exact(b, a) = fresnel(FresnelModel::ExactConductor, c, n[i], k[i]);
-        eq19(b, a) = fresnel(FresnelModel::CookTorranceFromR, c, n[i], k[i]);
-        schlick(b, a) = fresnel(FresnelModel::Schlick, c, n[i], k[i]);
-      }
+      cos_theta[static_cast<std::size_t>(a)] = c;
+      exact.col(a) = fresnel(FresnelModel::ExactConductor, c, R, n, k);
+      eq19.col(a) = fresnel(FresnelModel::CookTorranceFromR, c, R, n, k);
+      schlick.col(a) = fresnel(FresnelModel::Schlick, c, R, n, k);
     }
     for (const auto& light : lights) {
       const Eigen::Matrix3Xd exact_XYZ = light.XYZ * exact;
@@ -146,7 +141,7 @@ std::vector<FresnelAngleCurve> metal_fresnel_atlas(const std::vector<std::string
           else if (approximation == "schlick")
             approx = schlick_XYZ.col(a);
           else  // schlick-rgb: C_0 + (C_s − C_0)(1 − cos θ)⁵ in CIE RGB, then the cie-rgb matrix
-            approx = cie_rgb_to_XYZ * (C0 + (Cs - C0) * schlick_weight(a));
+            approx = cie_rgb_to_XYZ * fresnel_schlick_colour(cos_theta[static_cast<std::size_t>(a)], C0, Cs);
           const double dE = delta_E00(exact_XYZ.col(a), approx, white);
           if (a + 1 == angle_count) {
             curve.delta_E00_at_80deg = dE;

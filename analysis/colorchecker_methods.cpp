@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
+#include <fmt/format.h>
 #include <limits>
 
 #include "analysis/error_statistics.hpp"
@@ -52,9 +52,9 @@ Eigen::MatrixXd reflectances_at(const MultiSpectralDistributions& reflectances, 
 // A point rule: XYZ_p = Σ_i W_i R_p(λ_i) [S(λ_i)], the scale folded into W.
 class PointRuleMethod final : public PreparedMethod {
  public:
-  PointRuleMethod(const WavelengthRule& rule, double scale, const MultiSpectralDistributions& reflectances,
+  PointRuleMethod(const TristimulusWeights& rule, double scale, const MultiSpectralDistributions& reflectances,
                   const SpectralDistribution* light)
-      : W_(rule.weights * scale), R_(reflectances_at(reflectances, rule.wavelengths_nm)) {
+      : W_(rule.matrix * scale), R_(reflectances_at(reflectances, rule.wavelengths_nm)) {
     if (light != nullptr) S_ = to_vector(light->sample(rule.wavelengths_nm));
   }
   void compute(std::span<Eigen::Vector3d> XYZ) const override {
@@ -274,7 +274,7 @@ std::string method_name(const IntegrationMethod& method) {
   return "?";
 }
 
-std::vector<IntegrationMethod> issue5_methods() {
+std::vector<IntegrationMethod> studied_integration_methods() {
   std::vector<IntegrationMethod> methods;
   for (std::size_t interval : {1, 5, 10, 20}) methods.push_back({MethodFamily::BruteForce, interval});
   for (std::size_t interval : {10, 20}) methods.push_back({MethodFamily::ASTME2022, interval});
@@ -367,7 +367,7 @@ std::vector<MethodRow> evaluate_methods(const SpectralDistribution& light, const
 }
 
 std::vector<MethodRow> evaluate_colorchecker_methods(const SpectralDistribution& light, const MethodSettings& settings) {
-  const auto methods = issue5_methods();
+  const auto methods = studied_integration_methods();
   return evaluate_methods(light, dataset("reflectances/colorchecker_babelcolor_avg.csv").distributions, methods,
                           settings);
 }
@@ -389,17 +389,12 @@ std::optional<MethodRow> fastest_within_tolerance(std::span<const MethodRow> row
 }
 
 std::string format_method_table(std::span<const MethodRow> rows) {
-  std::string out;
-  char line[256];
-  std::snprintf(line, sizeof line, "%-22s %-20s %6s %10s %12s %10s %10s %10s\n", "method", "family", "nodes",
-                "ns/spec", "setup us", "dE00 mean", "dE00 p95", "dE00 max");
-  out.append(line);
-  for (const MethodRow& row : rows) {
-    std::snprintf(line, sizeof line, "%-22s %-20s %6zu %10.1f %12.1f %10.2e %10.2e %10.2e\n", row.name.c_str(),
-                  to_string(row.family).c_str(), row.wavelengths, row.ns_per_spectrum, row.setup_ns * 1e-3,
-                  row.delta_E00_mean, row.delta_E00_p95, row.delta_E00_max);
-    out.append(line);
-  }
+  std::string out = fmt::format("{:<22} {:<20} {:>6} {:>10} {:>12} {:>10} {:>10} {:>10}\n", "method", "family", "nodes",
+                                "ns/spec", "setup us", "dE00 mean", "dE00 p95", "dE00 max");
+  for (const MethodRow& row : rows)
+    out += fmt::format("{:<22} {:<20} {:>6} {:>10.1f} {:>12.1f} {:>10.2e} {:>10.2e} {:>10.2e}\n", row.name,
+                       to_string(row.family), row.wavelengths, row.ns_per_spectrum, row.setup_ns * 1e-3,
+                       row.delta_E00_mean, row.delta_E00_p95, row.delta_E00_max);
   return out;
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// Run time against error of the tristimulus integration methods (issue 5), on a set of
+// Run time against error of the tristimulus integration methods, on a set of
 // reflectances under one light: by default the 24 BabelColor ColorChecker patches, CIE 1931
 // 2°, 380-780 nm, against 1 nm brute force.
 //
@@ -66,10 +66,10 @@ struct IntegrationMethod {
 // "brute force 5 nm", "ASTM E308 10 nm", "Gauss k=8", "hero visible x16", "Peercy m=6", ...
 std::string method_name(const IntegrationMethod& method);
 
-// The methods of issue 5, in this order: brute force 1, 5, 10, 20 nm; ASTM E2022 (E) 10, 20 nm;
+// The methods the study compares, in this order: brute force 1, 5, 10, 20 nm; ASTM E2022 (E) 10, 20 nm;
 // ASTM E308 10, 20 nm; Gauss k = 3, 4, 6, 8, 12, 16; hero visible and hero uniform M = 1, 4,
 // 16, 64; Peercy m = 3, 4, 6, 8, 12; exact (the 1 nm reference folded onto the data's grid).
-std::vector<IntegrationMethod> issue5_methods();
+std::vector<IntegrationMethod> studied_integration_methods();
 
 struct MethodSettings {
   Observer observer = Observer::CIE1931_2deg;
@@ -121,7 +121,7 @@ struct MethodRow {
 // Every method on the reflectances under light, rows in the order of methods.
 std::vector<MethodRow> evaluate_methods(const SpectralDistribution& light, const MultiSpectralDistributions& reflectances,
                                         std::span<const IntegrationMethod> methods, const MethodSettings& settings = {});
-// issue5_methods() on the BabelColor ColorChecker (reflectances/colorchecker_babelcolor_avg.csv).
+// studied_integration_methods() on the BabelColor ColorChecker (reflectances/colorchecker_babelcolor_avg.csv).
 std::vector<MethodRow> evaluate_colorchecker_methods(const SpectralDistribution& light,
                                                      const MethodSettings& settings = {});
 

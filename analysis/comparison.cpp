@@ -24,14 +24,13 @@ Render timed_render(const Scene& scene, const RenderOptions& options, double& se
 
 SceneComparison compare_scene(const Scene& scene, RGBLights assumption) {
   RenderOptions spectral_options;
-  spectral_options.path = EvaluationPath::Spectral;
+  spectral_options.path = SpectralPath{};
   RenderOptions rgb_options;
-  rgb_options.path = EvaluationPath::RGBShortcut;
-  rgb_options.rgb_lights = assumption;
+  rgb_options.path = RGBPath{assumption};
   double seconds_spectral = 0, seconds_rgb = 0;
   Render spectral = timed_render(scene, spectral_options, seconds_spectral);
   Render rgb_assumed = timed_render(scene, rgb_options, seconds_rgb);
-  rgb_options.rgb_lights = RGBLights::Actual;
+  rgb_options.path = RGBPath{RGBLights::Actual};
   Render rgb_actual = assumption == RGBLights::Actual ? rgb_assumed : render(scene, rgb_options);
   const std::string assumed = "rgb (" + to_string(assumption) + " lights)";
   ErrorSplit total = split("spectral vs " + assumed, "spectral", assumed, spectral, rgb_assumed);

@@ -52,7 +52,7 @@ Eigen::Vector3d lab_derivative(double s, const Eigen::Vector3d& X0) {
   return {116.0 * fy, 500.0 * (fx - fy), 200.0 * (fy - fz)};
 }
 
-// The cosine of eq. (15) (N·H) or (16) (R·V) at a pixel; negative where the lobe is absent
+// The cosine of eq. (15) (N·H) or eq. (16) (R·V) at a pixel; negative where the lobe is absent
 // (light behind the surface, or no half vector for eq. (15)), as in metal_cosine_power.
 double lobe_cosine(const ShadingGeometry& g, CosinePowerForm form) {
   if (!g.lit) return -1.0;

@@ -1,5 +1,5 @@
 #pragma once
-// The cheaper metal forms eq. (15) and (16) fitted numerically to eq. (12) (PAPER.md §4,
+// The cheaper metal forms eq. (15) and eq. (16) fitted numerically to eq. (12) (PAPER.md §4,
 // "Cheaper forms", and §5: parameters the paper chose by eye can be fitted).
 //
 // Scene (fig. 10 of analysis/paper_figures.cpp): a unit sphere seen orthographically from
@@ -28,7 +28,7 @@
 
 #include "shading/models/metal.hpp"
 #include "shading/models/microfacet.hpp"
-#include "shading/scene/spectral_grid.hpp"
+#include "spectral/spectral_grid.hpp"
 
 namespace specshade {
 
@@ -54,7 +54,7 @@ std::string form_name(CosinePowerForm form);
 
 // The pixels of the fit and the metal's colour.
 struct LobeFitScene {
-  double d = 0;                             // ambient coefficient of eq. (12)/(15)/(16)
+  double d = 0;                             // ambient coefficient of eq. (12), eq. (15), eq. (16)
   RGB object = RGB::Zero();                 // C̄_0
   std::vector<ShadingGeometry> pixels;      // covered pixels, row by row from the top
   std::string metal, illuminant;
@@ -65,7 +65,7 @@ LobeFitScene lobe_fit_scene(double d, const std::string& metal, const std::strin
 // Any C̄_0 (finite) on the same pixels.
 LobeFitScene lobe_fit_scene(double d, const RGB& object, int samples = 64);
 
-// What the fit is fitted to: eq. (12) with Beckmann lobes, or eq. (15)/(16) itself (to check
+// What the fit is fitted to: eq. (12) with Beckmann lobes, or eq. (15), eq. (16) itself (to check
 // that known parameters are recovered).
 struct MicrofacetTarget {
   std::vector<BeckmannLobe> lobes;
@@ -86,11 +86,11 @@ std::vector<RGB> render_lobe_fit_target(const LobeFitScene& scene, const LobeFit
 CosineLobeFit fit_cosine_lobe_to(CosinePowerForm form, const LobeFitScene& scene, const std::vector<RGB>& target,
                                  CosineLobe start = {1.0, 10.0});
 
-// The fit of eq. (15)/(16) to eq. (12) with lobes (e.g. lobes_from_constraint(0.1, 0.1, 0.4,
+// The fit of eq. (15), eq. (16) to eq. (12) with lobes (e.g. lobes_from_constraint(0.1, 0.1, 0.4,
 // 0.5) of figs. 10/11) for metal under illuminant.
 CosineLobeFit fit_cosine_lobe(CosinePowerForm form, double d, const std::vector<BeckmannLobe>& lobes,
                               const std::string& metal, const std::string& illuminant, int samples = 64);
-// The same with any target (eq. (12) or eq. (15)/(16)).
+// The same with any target (eq. (12) or eq. (15), eq. (16)).
 CosineLobeFit fit_cosine_lobe(CosinePowerForm form, double d, const LobeFitTarget& target, const std::string& metal,
                               const std::string& illuminant, int samples = 64);
 

@@ -1,6 +1,8 @@
 #include "analysis/figure_sheets.hpp"
 
-#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "image/contact_sheet.hpp"
 
@@ -15,33 +17,18 @@ std::vector<Eigen::Array3d> pixels_of(const ImageRGB& image) {
   return pixels;
 }
 
-ImageRGB image_of_bytes(int width, int height, const std::vector<std::uint8_t>& rgb8) {
-  ImageRGB image(width, height);
-  float* data = image.data();
-  for (std::size_t i = 0; i < rgb8.size(); ++i) data[i] = static_cast<float>(rgb8[i]) / 255.0f;
-  return image;
-}
-
-std::vector<std::uint8_t> bytes_of_image(const ImageRGB& image) {
-  std::vector<std::uint8_t> bytes(3 * image.pixel_count());
-  const float* data = image.data();
-  for (std::size_t i = 0; i < bytes.size(); ++i)
-    bytes[i] = static_cast<std::uint8_t>(std::lround(255.0f * std::clamp(data[i], 0.0f, 1.0f)));
-  return bytes;
-}
-
 }  // namespace
 
-ImageRGB displayed_image(const DisplayedRender& shown) { return image_of_bytes(shown.width, shown.height, shown.rgb8); }
+ImageRGB displayed_image(const DisplayedRender& shown) { return display_values(shown.image); }
 
 DisplayedRender display_render(const ImageRGB& cie_rgb, const DisplaySettings& settings) {
   const auto pixels = pixels_of(cie_rgb);
   if (settings.mode == DisplayMode::Paper) {
     auto q = display_paper(pixels, cie_rgb.width(), cie_rgb.height(), settings.levels);
-    return {q.width, q.height, std::move(q.rgb8), q.clipped_pixels};
+    return {std::move(q.image), q.clipped_pixels};
   }
   auto d = display_colorimetric(pixels, cie_rgb.width(), cie_rgb.height(), settings.display);
-  return {d.width, d.height, std::move(d.rgb8), d.out_of_gamut_pixels};
+  return {std::move(d.image), d.out_of_gamut_pixels};
 }
 
 FigureSheet render_figure_sheet(const PaperFigure& figure, const RenderOptions& options,
@@ -60,7 +47,7 @@ FigureSheet render_figure_sheet(const PaperFigure& figure, const RenderOptions& 
   const Eigen::Array3f black = Eigen::Array3f::Zero(), white = Eigen::Array3f::Ones();
   ImageRGB linear = compose_contact_sheet(linear_tiles, labels, figure.title, figure.columns, black, white);
   const ImageRGB shown = compose_contact_sheet(display_tiles, labels, figure.title, figure.columns, black, white);
-  DisplayedRender display{shown.width(), shown.height(), bytes_of_image(shown), clipped};
+  DisplayedRender display{quantise_8bit(shown), clipped};
   return {std::move(linear), std::move(display), clipped};
 }
 

@@ -3,9 +3,8 @@
 // paper's figures as labelled contact sheets, both as display bytes (for PNG) and as linear
 // C̄ values (for EXR).
 
-#include <cstdint>
+#include <cstddef>
 #include <string>
-#include <vector>
 
 #include "image/display.hpp"
 #include "image/image.hpp"
@@ -21,9 +20,7 @@ struct DisplaySettings {
 };
 
 struct DisplayedRender {
-  int width = 0;
-  int height = 0;
-  std::vector<std::uint8_t> rgb8;
+  Image8 image;
   std::size_t clipped_pixels = 0;  // paper: clipped to 0…N−1; colorimetric: outside the display gamut
 };
 

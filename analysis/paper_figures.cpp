@@ -93,8 +93,8 @@ Model metal_eq12(double d, double share1) {
 
 const std::vector<std::string> kMetals{"Au", "Cu", "Ag", "Al", "Pt"};
 
-// Figures 12 and 13: every metal with a cosine-power form (eq. 15 or 16), d = 0.1, the main
-// light and two secondary lights, the weights a_e carried by the lobes.
+// Figures 12 and 13: every metal with a cosine-power form (eq. (15) or eq. (16)), d = 0.1,
+// the main light and two secondary lights, the weights a_e carried by the lobes.
 PaperFigure cosine_power_figure(int tile_size, std::string id, std::string title, std::string notes, ModelKind kind,
                                 std::vector<std::vector<CosineLobe>> lobes_per_light) {
   PaperFigure f{std::move(id), std::move(title), std::move(notes), 5, {}};
@@ -131,23 +131,23 @@ std::vector<PaperFigure> paper_figures(int tile_size) {
     figures.push_back(std::move(f));
   }
   {
-    PaperFigure f{"fig07", "Fig. 7: eq. (8), t_h; t_p = 0 (top), 0.5 (bottom)",
+    PaperFigure f{"fig07", "Fig. 7: eq. (8), tₕ; tₚ = 0 (top), 0.5 (bottom)",
                   "Translucent ColorChecker blue sphere (d = 0.5, w = 1, n = 10) before a yellow wall.", 5, {}};
     for (double t_p : {0.0, 0.5})
       for (double t_h : {0.2, 0.4, 0.6, 0.8, 1.0}) {
         Scene s = sphere_tile(tile_size, colorchecker("blue"), translucent_model(t_h, t_p));
         add_backdrop(s, "yellow");
-        f.tiles.push_back({"th=" + format_value(t_h) + " tp=" + format_value(t_p), std::move(s)});
+        f.tiles.push_back({"tₕ = " + format_value(t_h) + ", tₚ = " + format_value(t_p), std::move(s)});
       }
     figures.push_back(std::move(f));
   }
   {
-    PaperFigure f{"fig08", "Fig. 8: eq. (8), Kay's enhancement t_p (t_h = 0.8)",
+    PaperFigure f{"fig08", "Fig. 8: eq. (8), Kay's enhancement tₚ (tₕ = 0.8)",
                   "The swept t_p values are not legible in the OCR; 0 < t_p < 2 is the paper's range.", 6, {}};
     for (double t_p : {0.0, 0.25, 0.5, 1.0, 1.5, 2.0}) {
       Scene s = sphere_tile(tile_size, colorchecker("blue"), translucent_model(0.8, t_p));
       add_backdrop(s, "yellow");
-      f.tiles.push_back({"t_p = " + format_value(t_p), std::move(s)});
+      f.tiles.push_back({"tₚ = " + format_value(t_p), std::move(s)});
     }
     figures.push_back(std::move(f));
   }
@@ -160,17 +160,17 @@ std::vector<PaperFigure> paper_figures(int tile_size) {
     s.objects[0].shape = Sphere{{-0.45, -0.1, 0.5}, 0.9};
     s.objects.push_back({"opaque", Sphere{{0.55, 0.15, -0.6}, 0.85}, phong_white(0.5, 1.0, 10), red});
     add_backdrop(s, "neutral_5");
-    f.tiles.push_back({"w=1 n=10 th=0.8 tp=1", std::move(s)});
+    f.tiles.push_back({"w = 1, n = 10, tₕ = 0.8, tₚ = 1", std::move(s)});
     figures.push_back(std::move(f));
   }
   {
-    PaperFigure f{"fig10", "Fig. 10: eq. (12), main light only (m1 = 0.1, m2 = 0.4, d = 0.1)",
+    PaperFigure f{"fig10", "Fig. 10: eq. (12), main light only (m₁ = 0.1, m₂ = 0.4, d = 0.1)",
                   "Gold (Johnson & Christy) with F(λ,θ) ≈ F(λ,0); the weights satisfy eq. (14) and split the "
                   "highlight between the sharp lobe m1 (share) and the broad lobe m2.", 5, {}};
     for (double share : {1.0, 0.75, 0.5, 0.25, 0.0}) {
       Scene s = sphere_tile(tile_size, metal("Au"), metal_eq12(0.1, share));
       metal_lights(s, 0.0);
-      f.tiles.push_back({"m1 share " + format_value(share), std::move(s)});
+      f.tiles.push_back({"m₁ share " + format_value(share), std::move(s)});
     }
     figures.push_back(std::move(f));
   }
@@ -189,7 +189,7 @@ std::vector<PaperFigure> paper_figures(int tile_size) {
       "Light weights are carried by the lobes (a_e of eq. 15); d = 0.1.", ModelKind::MetalHalfVector,
       {{{1.0, 13}}, {{0.4, 1}}}));
   figures.push_back(cosine_power_figure(tile_size, "fig13",
-                                        "Fig. 13: eq. (16), main 0.2 R.V^20 + 0.8 R.V^3, secondary 0.4 R.V^2", "d = 0.1.",
+                                        "Fig. 13: eq. (16), main 0.2 (R·V)²⁰ + 0.8 (R·V)³, secondary 0.4 (R·V)²", "d = 0.1.",
                                         ModelKind::MetalMirror, {{{0.2, 20}, {0.8, 3}}, {{0.4, 2}}}));
   return figures;
 }

@@ -4,15 +4,16 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <utility>
 
 #include "analysis/colour_error.hpp"
 #include "analysis/error_statistics.hpp"
 #include "shading/render/renderer.hpp"
-#include "shading/scene/spectral_grid.hpp"
 #include "spectral/cmfs.hpp"
 #include "spectral/errors.hpp"
 #include "spectral/sample_colours.hpp"
 #include "spectral/integration/wavelength_rule.hpp"
+#include "spectral/spectral_grid.hpp"
 
 namespace specshade {
 
@@ -61,37 +62,34 @@ ErrorStatistics delta_E00(const Render& reference, const Render& test) {
   return error_statistics(d.delta_E, reference.coverage);
 }
 
-RenderOptions options(EvaluationPath path, const SceneMethodSettings& s) {
+RenderOptions options(RenderPath path, const SceneMethodSettings& s) {
   RenderOptions o;
-  o.path = path;
+  o.path = std::move(path);
   o.threads = s.threads;
-  o.delta_E00_tolerance = s.exact_tolerance;
-  o.seed = s.hero_seed;
   return o;
 }
 
 Render brute_force(const Scene& scene, double interval_nm, const SceneMethodSettings& s) {
   Scene at = scene;
   at.wavelengths.interval_nm = interval_nm;
-  return render(at, options(EvaluationPath::Spectral, s));
+  return render(at, options(SpectralPath{}, s));
 }
 
 std::vector<SceneMethod> scene_methods(const Scene& scene, const SceneMethodSettings& s) {
   std::vector<SceneMethod> methods;
   const double start = scene.wavelengths.start_nm, end = scene.wavelengths.end_nm;
-  const RenderOptions spectral = options(EvaluationPath::Spectral, s);
+  const RenderOptions spectral = options(SpectralPath{}, s);
   for (RGBLights lights : {RGBLights::White, RGBLights::Actual}) {
-    RenderOptions o = options(EvaluationPath::RGBShortcut, s);
-    o.rgb_lights = lights;
+    const RenderOptions o = options(RGBPath{lights}, s);
     methods.push_back({"RGB shortcut (" + to_string(lights) + " lights)", MethodFamily::RGBShortcut, 0, o});
   }
   for (std::size_t interval : {1, 5, 10, 20})
     methods.push_back({"brute force " + std::to_string(interval) + " nm", MethodFamily::BruteForce, interval, spectral,
                        static_cast<double>(interval)});
   // Point rules for r̄ḡb̄ as grids; built once here (their set-up is not per render).
-  auto rule_method = [&](const WavelengthRule& rule, MethodFamily family, std::size_t parameter) {
+  auto rule_method = [&](const TristimulusWeights& rule, MethodFamily family, std::size_t parameter) {
     RenderOptions o = spectral;
-    o.grid = std::make_shared<const SpectralGrid>(rule.wavelengths_nm, rule.weights, rule.name);
+    o.path = SpectralPath{GridSampling{std::make_shared<const SpectralGrid>(rule)}};
     methods.push_back({rule.name, family, parameter, o});
   };
   const MultiSpectralDistributions& rgb = cmfs_CIE1931_RGB();
@@ -103,17 +101,15 @@ std::vector<SceneMethod> scene_methods(const Scene& scene, const SceneMethodSett
                 MethodFamily::GaussianQuadrature, k);
   for (int M : {1, 4, 16, 64}) {
     RenderOptions o = spectral;
-    o.sampling = SpectralSampling::HeroWavelength;
-    o.hero_samples = M;
+    o.path = SpectralPath{HeroSampling{M, s.hero_seed}};
     methods.push_back({"hero x" + std::to_string(M), MethodFamily::HeroWavelength, static_cast<std::size_t>(M), o});
   }
   for (int m : {3, 4, 6, 8, 12}) {
     RenderOptions o = spectral;
-    o.sampling = SpectralSampling::LinearBasis;
-    o.basis_components = m;
+    o.path = SpectralPath{BasisSampling{m}};
     methods.push_back({"Peercy m=" + std::to_string(m), MethodFamily::LinearBasis, static_cast<std::size_t>(m), o});
   }
-  methods.push_back({"exact path", MethodFamily::ExactPath, 0, options(EvaluationPath::Exact, s)});
+  methods.push_back({"exact path", MethodFamily::ExactPath, 0, options(ExactPath{s.exact_tolerance}, s)});
   return methods;
 }
 
@@ -154,10 +150,11 @@ FigurePathRow evaluate_figure_paths(const PaperFigure& figure, const SceneMethod
     const Scene& scene = tile.scene;
     const double pixels = static_cast<double>(scene.width) * scene.height;
     const Timed reference = timed([&](const Scene& sc) { return brute_force(sc, 1.0, settings); }, scene, settings.timing_runs);
-    const Timed rgb = timed([&](const Scene& sc) { return render(sc, options(EvaluationPath::RGBShortcut, settings)); }, scene,
+    const Timed rgb = timed([&](const Scene& sc) { return render(sc, options(RGBPath{}, settings)); }, scene,
                             settings.timing_runs);
     const Timed exact =
-        timed([&](const Scene& sc) { return render(sc, options(EvaluationPath::Exact, settings)); }, scene, settings.timing_runs);
+        timed([&](const Scene& sc) { return render(sc, options(ExactPath{settings.exact_tolerance}, settings)); }, scene,
+              settings.timing_runs);
     row.pixels += static_cast<std::size_t>(pixels);
     brute_ns += reference.ns_per_pixel * pixels;
     rgb_ns += rgb.ns_per_pixel * pixels;

@@ -1,6 +1,6 @@
 #pragma once
 // Run time against error of the evaluation paths and spectral sampling methods on a scene
-// (issue 5), against the brute force at 1 nm (the spectral path on 1 nm over the scene's
+// against the brute force at 1 nm (the spectral path on 1 nm over the scene's
 // range). Each method renders the whole image; its time per pixel is the median over
 // repeated renders of (set-up + shading) / pixels, with the renderer's threads; ΔE00 over the
 // covered pixels (CIELAB relative to the display white E, as `specshade compare`).

@@ -1,4 +1,4 @@
-// Per-spectrum throughput of the tristimulus integration methods of issue 5 on the 24
+// Per-spectrum throughput of the tristimulus integration methods of the study on the 24
 // ColorChecker patches under F11 (analysis/colorchecker_methods.hpp): one iteration is the
 // per-spectrum work for all 24 patches, the set-up (weights, nodes, tables, bases) is done
 // before the loop. Items are spectra; each benchmark also reports the method's max ΔE00
@@ -57,7 +57,7 @@ std::string identifier(std::string name) {
 }
 
 const bool registered = [] {
-  for (const IntegrationMethod& method : issue5_methods()) {
+  for (const IntegrationMethod& method : studied_integration_methods()) {
     const std::string name = identifier(method_name(method));
     benchmark::RegisterBenchmark(("BM_Method/" + name).c_str(), BM_Method, method);
     benchmark::RegisterBenchmark(("BM_MethodSetup/" + name).c_str(), BM_MethodSetup, method)

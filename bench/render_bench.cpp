@@ -19,7 +19,7 @@ namespace {
 const char* const kScenes[] = {"paper_metals_under_D65_and_A.json", "paper_translucency_under_F11.json",
                                "paper_colours_under_A.json"};
 
-void BM_Render(benchmark::State& state, EvaluationPath path, double interval_nm) {
+void BM_Render(benchmark::State& state, const RenderPath& path, double interval_nm) {
   Scene scene = read_scene_file(std::string(SPECSHADE_SOURCE_DIR) + "/data/scenes/" + kScenes[state.range(0)]);
   if (interval_nm > 0) scene.wavelengths.interval_nm = interval_nm;
   RenderOptions options;
@@ -48,10 +48,10 @@ void BM_Plan(benchmark::State& state) {
 }
 
 BENCHMARK(BM_Plan)->ArgsProduct({{0, 1, 2}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Render, rgb, EvaluationPath::RGBShortcut, 0.0)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Render, exact, EvaluationPath::Exact, 0.0)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Render, spectral_5nm, EvaluationPath::Spectral, 5.0)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Render, spectral_1nm, EvaluationPath::Spectral, 1.0)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Render, rgb, RGBPath{}, 0.0)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Render, exact, ExactPath{}, 0.0)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Render, spectral_5nm, SpectralPath{}, 5.0)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Render, spectral_1nm, SpectralPath{}, 1.0)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace specshade

@@ -18,7 +18,7 @@
 namespace specshade {
 namespace {
 
-constexpr Eigen::Index kSpectra = 20000;  // as in the colour-science measurement of issue 5
+constexpr Eigen::Index kSpectra = 20000;  // the size of colour-science's published timing of this conversion
 
 SpectralShape shape_for(std::int64_t bands) {
   return bands == 81 ? SpectralShape{380, 780, 5} : SpectralShape{360, 830, 1};

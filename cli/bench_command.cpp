@@ -1,5 +1,5 @@
 // `specshade bench [--scene SCENE]... [--json OUT.json] [--report DIR] [--tolerance DE00]...`:
-// run time against error (issue 5). Sections, each timed in this process:
+// run time against error. Sections, each timed in this process:
 //   batch        tristimulus conversion of 20,000 spectra (81 and 471 bands) against the plain
 //                Eigen matrix product over the same data;
 //   colorchecker every integration method on the 24 ColorChecker patches under D65, A, F2, F11;
@@ -67,7 +67,7 @@ double median_seconds(int runs, const F& f) {
 }
 
 std::vector<BatchRow> run_batch() {
-  constexpr Eigen::Index kSpectra = 20000;  // as in the colour-science measurement of issue 5
+  constexpr Eigen::Index kSpectra = 20000;  // the size of colour-science's published timing of this conversion
   std::vector<BatchRow> rows;
   const auto d65 = illuminant("D65");
   for (int bands : {81, 471}) {

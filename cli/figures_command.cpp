@@ -54,7 +54,7 @@ Command add_figures_command(CLI::App& app) {
               if (!o->only.empty() && std::find(o->only.begin(), o->only.end(), figure.id) == o->only.end()) continue;
               const FigureSheet sheet = render_figure_sheet(figure, render_options, display);
               const std::string base = (fs::path(o->out) / figure.id).string();
-              write_png_rgb8(base + ".png", sheet.display.width, sheet.display.height, sheet.display.rgb8,
+              write_png_rgb8(base + ".png", sheet.display.image,
                              {{{"Software", "specshade"}, {"Title", figure.title}, {"Comment", figure.notes}}});
               write_exr_rgb(base + ".exr", sheet.linear, ExrPixelType::Float, CIE_RGB_chromaticities());
               out << base << ".png  " << figure.title << "\n";

@@ -2,6 +2,7 @@
 // [--explain] [--tolerance DE00]`: one scene, one path.
 #include <chrono>
 #include <memory>
+#include <variant>
 
 #include "cli/commands.hpp"
 #include "cli/output_chromaticities.hpp"
@@ -56,15 +57,15 @@ Command add_render_command(CLI::App& app) {
             for (const auto& warning : scene.warnings) err << "specshade: warning: " << warning << "\n";
             RenderOptions options;
             options.path = o->path == "auto" ? automatic_path(scene) : parse_evaluation_path(o->path);
-            options.delta_E00_tolerance = o->tolerance;
+            if (auto* exact = std::get_if<ExactPath>(&options.path)) exact->tolerance_delta_E00 = o->tolerance;
             if (o->path == "auto")
               err << "specshade render: --path auto chose " << to_string(options.path)
-                  << (options.path == EvaluationPath::RGBShortcut ? " (exact for this scene)\n"
-                                                                  : " (the RGB path is not exact for this scene)\n");
+                  << (std::holds_alternative<RGBPath>(options.path) ? " (exact for this scene)\n"
+                                                                    : " (the RGB path is not exact for this scene)\n");
             if (o->explain) err << explain_plan(scene, plan_render(scene), options.path);
-            if (!o->spectral_exr.empty() && options.path != EvaluationPath::Spectral)
-              throw InvalidArgument("--spectral-exr needs --path spectral");
-            options.keep_spectrum = !o->spectral_exr.empty();
+            auto* spectral = std::get_if<SpectralPath>(&options.path);
+            if (!o->spectral_exr.empty() && !spectral) throw InvalidArgument("--spectral-exr needs --path spectral");
+            if (spectral) spectral->keep_spectrum = !o->spectral_exr.empty();
             check_output_file("-o", o->output);
             if (!o->png.empty()) check_output_file("--png", o->png);
             if (!o->spectral_exr.empty()) check_output_file("--spectral-exr", o->spectral_exr);
@@ -79,7 +80,7 @@ Command add_render_command(CLI::App& app) {
               display.mode = parse_display_mode(o->display);
               display.levels = scene.levels;
               const DisplayedRender shown = display_render(r.cie_rgb, display);
-              write_png_rgb8(o->png, shown.width, shown.height, shown.rgb8, {{{"Software", "specshade"}}});
+              write_png_rgb8(o->png, shown.image, {{{"Software", "specshade"}}});
               clipped = shown.clipped_pixels;
               out << o->png << "\n";
             }
@@ -89,7 +90,7 @@ Command add_render_command(CLI::App& app) {
             }
             err << "specshade render: " << scene.width << " x " << scene.height << " on the " << to_string(options.path)
                 << " path in " << seconds << " s (set-up " << r.setup_seconds << " s, pixels " << r.pixel_seconds << " s";
-            if (options.path == EvaluationPath::Exact) err << ", " << r.fresnel_tables << " Fresnel tables";
+            if (std::holds_alternative<ExactPath>(options.path)) err << ", " << r.fresnel_tables << " Fresnel tables";
             err << ")";
             if (!o->png.empty()) err << "; " << clipped << " pixels clipped by the " << o->display << " display";
             err << "\n";

@@ -9,7 +9,7 @@ namespace specshade::cli {
 int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
   CLI::App app{"specshade: spectral colorimetry and the cost of the RGB shortcut"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "specshade 0.1.0");
+  app.set_version_flag("--version", "specshade " SPECSHADE_VERSION);
   const std::vector<Command> commands{add_colour_command(app), add_render_command(app), add_compare_command(app), add_atlas_command(app), add_bench_command(app), add_figures_command(app), add_datasets_command(app)};
   try {
     app.parse(argc, argv);
@@ -17,7 +17,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     out << app.help();
     return 0;
   } catch (const CLI::CallForVersion&) {
-    out << "specshade 0.1.0\n";
+    out << "specshade " SPECSHADE_VERSION "\n";
     return 0;
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) {  // --help of a subcommand

@@ -2,9 +2,10 @@
 #
 # Configure a separate build directory so that the libraries are instrumented too:
 #   CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+#     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" \
 #     -DSPECSHADE_BUILD_FUZZERS=ON -DSPECSHADE_BUILD_TESTS=OFF -DSPECSHADE_BUILD_BENCHMARKS=OFF \
 #     -DSPECSHADE_BUILD_CLI=OFF \
-#     -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer"
+#     -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 # (.ci/fuzz does exactly this.)
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR

@@ -4,8 +4,7 @@
 // file system and is atomic, POSIX rename(2)), which replaces the target only once it is
 // complete and flushed. On any failure the temporary file is removed and an earlier file at
 // the target path is left byte-identical.
-//
-// (The same logic as cli/atomic_file.*, moved into the library for the image writers.)
+// Every writer of the engine and of the CLI (images, CSV, JSON, HTML) goes through it.
 
 #include <fstream>
 #include <string>

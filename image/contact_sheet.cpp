@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
-#include "image/bitmap_font.hpp"
+#include "image/text_renderer.hpp"
 #include "spectral/errors.hpp"
 
 namespace specshade {
@@ -17,9 +17,10 @@ Eigen::Vector2i ContactSheetLayout::tile_origin(int index) const {
           margin_px + title_band_px + row * (tile_height + label_band_px + gap_px)};
 }
 
-int ContactSheetLayout::label_top(int index) const { return tile_origin(index).y() + tile_height + 3 * label_scale; }
+int ContactSheetLayout::label_top(int index) const { return tile_origin(index).y() + tile_height + label_padding_px; }
 
-ContactSheetLayout contact_sheet_layout(int tile_count, int tile_width, int tile_height, int columns, bool has_title) {
+ContactSheetLayout contact_sheet_layout(int tile_count, int tile_width, int tile_height, int columns,
+                                        const std::string& title) {
   if (tile_count < 1) throw InvalidArgument("contact sheet: no tiles");
   if (columns < 1) throw InvalidArgument("contact sheet: columns must be at least 1, not " + std::to_string(columns));
   validate_image_size(tile_width, tile_height, "contact sheet tile");
@@ -29,12 +30,21 @@ ContactSheetLayout contact_sheet_layout(int tile_count, int tile_width, int tile
   layout.rows = (tile_count + layout.columns - 1) / layout.columns;
   layout.tile_width = tile_width;
   layout.tile_height = tile_height;
-  layout.label_scale = std::clamp(tile_width / 96, 1, 4);
-  layout.title_scale = layout.label_scale + 1;
-  layout.title_band_px = has_title ? text_height(layout.title_scale) + layout.gap_px : 0;
-  layout.label_band_px = 13 * layout.label_scale;
-  const long long width = 2LL * layout.margin_px + static_cast<long long>(layout.columns) * tile_width +
-                          static_cast<long long>(layout.columns - 1) * layout.gap_px;
+  const TextRenderer& text = label_text();
+  layout.label_size_px = std::clamp(tile_width / 10, 11, 32);
+  layout.title_size_px = layout.label_size_px * 5 / 4;
+  layout.label_padding_px = std::max(2, layout.label_size_px / 4);
+  layout.label_band_px = 2 * layout.label_padding_px + text.line_height(layout.label_size_px);
+  long long width = 2LL * layout.margin_px + static_cast<long long>(layout.columns) * tile_width +
+                    static_cast<long long>(layout.columns - 1) * layout.gap_px;
+  if (!title.empty()) {
+    const int text_width = static_cast<int>(std::min<long long>(width - 2LL * layout.margin_px, kMaxImageSide));
+    layout.title_lines = text.wrap(title, text_width, layout.title_size_px);
+    for (const std::string& line : layout.title_lines)
+      width = std::max(width, 2LL * layout.margin_px + text.measure(line, layout.title_size_px).width);
+    layout.title_line_px = text.line_height(layout.title_size_px);
+    layout.title_band_px = static_cast<int>(layout.title_lines.size()) * layout.title_line_px + layout.gap_px;
+  }
   const long long height = 2LL * layout.margin_px + layout.title_band_px +
                            static_cast<long long>(layout.rows) * (tile_height + layout.label_band_px) +
                            static_cast<long long>(layout.rows - 1) * layout.gap_px;
@@ -63,7 +73,8 @@ ImageRGB compose_contact_sheet(const std::vector<ImageRGB>& tiles, const std::ve
                             " x " + std::to_string(tiles[i].height()) + ", tile 0 is " + std::to_string(tile_width) +
                             " x " + std::to_string(tile_height));
   const ContactSheetLayout layout =
-      contact_sheet_layout(static_cast<int>(tiles.size()), tile_width, tile_height, columns, !title.empty());
+      contact_sheet_layout(static_cast<int>(tiles.size()), tile_width, tile_height, columns, title);
+  const TextRenderer& text = label_text();
 
   ImageRGB sheet(layout.width, layout.height, background);
   const std::size_t row_floats = 3 * static_cast<std::size_t>(tile_width);
@@ -71,14 +82,13 @@ ImageRGB compose_contact_sheet(const std::vector<ImageRGB>& tiles, const std::ve
     const Eigen::Vector2i origin = layout.tile_origin(static_cast<int>(i));
     for (int y = 0; y < tile_height; ++y)
       std::memcpy(sheet.at(origin.x(), origin.y() + y).data(), tiles[i].at(0, y).data(), row_floats * sizeof(float));
-    const std::string label = fit_text(labels[i], tile_width, layout.label_scale);
-    const int label_x = origin.x() + (tile_width - text_width(label, layout.label_scale)) / 2;
-    draw_text(sheet, label_x, layout.label_top(static_cast<int>(i)), label, text_colour, layout.label_scale);
+    const std::string label = text.fit(labels[i], tile_width, layout.label_size_px);
+    const int label_x = origin.x() + (tile_width - text.measure(label, layout.label_size_px).width) / 2;
+    text.draw(sheet, label_x, layout.label_top(static_cast<int>(i)), label, layout.label_size_px, text_colour);
   }
-  if (!title.empty())
-    draw_text(sheet, layout.margin_px, layout.margin_px,
-              fit_text(title, layout.width - 2 * layout.margin_px, layout.title_scale), text_colour,
-              layout.title_scale);
+  for (std::size_t line = 0; line < layout.title_lines.size(); ++line)
+    text.draw(sheet, layout.margin_px, layout.margin_px + static_cast<int>(line) * layout.title_line_px,
+              layout.title_lines[line], layout.title_size_px, text_colour);
   return sheet;
 }
 

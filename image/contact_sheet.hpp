@@ -3,16 +3,18 @@
 // colour spaces...) in a grid, each with a label centred under it, and an optional title
 // line on top, for looking at a comparison at a glance.
 //
-// Layout (all in pixels; s = label text scale = clamp(tile_width / 96, 1, 4), title scale
-// s + 1; see ContactSheetLayout):
+// Layout (all in pixels; text in the label font, image/text_renderer.hpp; see
+// ContactSheetLayout): label size L = clamp(tile_width / 10, 11, 32) px, title size 5 L / 4,
+// a line of size P is label_text().line_height(P) high, padding p = max(2, L / 4):
 //
-//   margin 8 | title: text_height(s + 1), then 8 (only with a title)
-//   rows of:  tile_height, label band 13 s (3 s, text 7 s, 3 s), gap 8 between rows
+//   margin 8 | title: its lines, then 8 (only with a title)
+//   rows of:  tile_height, label band (p, a line of L, p), gap 8 between rows
 //   margin 8
-//   width = 2·8 + columns·tile_width + (columns − 1)·8
+//   width = 2·8 + columns·tile_width + (columns − 1)·8, or wider when one word of the title
+//   needs it
 //
 // Tiles fill rows left to right from the top; a label wider than its tile is cut to fit and
-// ends in "..", as is the title.
+// ends in "…". The title is never cut: it wraps at spaces to the sheet's width.
 
 #include <Eigen/Core>
 #include <string>
@@ -30,25 +32,30 @@ struct ContactSheetLayout {
   int tile_height = 0;
   int margin_px = 8;
   int gap_px = 8;
-  int label_scale = 1;
-  int title_scale = 2;
-  int title_band_px = 0;  // title text plus the gap under it; 0 without a title
-  int label_band_px = 0;  // under each tile: 13 * label_scale
+  int label_size_px = 11;  // em size of the label font
+  int title_size_px = 13;
+  int label_padding_px = 2;  // above and below a label's line
+  int title_line_px = 0;     // height of one line of the title
+  std::vector<std::string> title_lines;  // the title wrapped to the sheet's width
+  int title_band_px = 0;  // title lines plus the gap under them; 0 without a title
+  int label_band_px = 0;  // under each tile: padding, a line of label text, padding
   int width = 0;
   int height = 0;
 
   // Top-left corner of tile `index` (row-major).
   Eigen::Vector2i tile_origin(int index) const;
-  // Top of the label text under tile `index`.
+  // Top of the label's text box under tile `index`.
   int label_top(int index) const;
 };
 
-// The layout for tile_count tiles of tile_width x tile_height. Throws InvalidArgument for
-// tile_count or columns < 1, a bad tile size or a sheet beyond the ImageRGB limits.
-ContactSheetLayout contact_sheet_layout(int tile_count, int tile_width, int tile_height, int columns, bool has_title);
+// The layout for tile_count tiles of tile_width x tile_height under `title` (none if empty).
+// Throws InvalidArgument for tile_count or columns < 1, a bad tile size or a sheet beyond the
+// ImageRGB limits; Error when the label font cannot be loaded.
+ContactSheetLayout contact_sheet_layout(int tile_count, int tile_width, int tile_height, int columns,
+                                        const std::string& title);
 
 // Composes the sheet: background everywhere, tiles copied in, labels[i] under tiles[i] and
-// the title (if not empty) at the top left, in text_colour (image/bitmap_font.hpp).
+// the title (if not empty) at the top left, in text_colour (image/text_renderer.hpp).
 // Throws InvalidArgument when tiles is empty, the tiles differ in size, labels.size() !=
 // tiles.size(), or columns < 1.
 ImageRGB compose_contact_sheet(const std::vector<ImageRGB>& tiles, const std::vector<std::string>& labels,

@@ -80,13 +80,6 @@ std::size_t pixel_count(std::size_t buffer_pixels, int width, int height, const 
   return count;
 }
 
-// round(255 · clamp(v, 0, 1)), half away from zero; NaN shows as 0.
-std::uint8_t to_8bit(float v) {
-  if (!(v > 0.0f)) return 0;
-  if (v >= 1.0f) return 255;
-  return static_cast<std::uint8_t>(std::lround(255.0 * static_cast<double>(v)));
-}
-
 }  // namespace
 
 namespace {
@@ -106,11 +99,8 @@ QuantisedImage display_paper(std::span<const Eigen::Array3d> normalised_CIE_RGB,
   const std::size_t count = pixel_count(normalised_CIE_RGB.size(), width, height, "display_paper");
   const long top = levels - 1;
 
-  QuantisedImage out;
-  out.width = width;
-  out.height = height;
-  out.rgb8.resize(3 * count);
-  out.levels.resize(3 * count);
+  QuantisedImage out{Image8(width, height), std::vector<std::uint16_t>(3 * count), 0};
+  std::uint8_t* bytes = out.image.data();
   for (std::size_t p = 0; p < count; ++p) {
     bool clipped = false;
     for (int c = 0; c < 3; ++c) {
@@ -126,8 +116,9 @@ QuantisedImage display_paper(std::span<const Eigen::Array3d> normalised_CIE_RGB,
       const long level = std::lround(static_cast<double>(top) * v);
       const std::size_t i = 3 * p + static_cast<std::size_t>(c);
       out.levels[i] = static_cast<std::uint16_t>(level);
-      // round(level · 255 / (N − 1)) in exact integers, halves up.
-      out.rgb8[i] = static_cast<std::uint8_t>((level * 510 + top) / (2 * top));
+      // round(level · 255 / (N − 1)) in exact integers, halves up: the device's levels rescaled
+      // to bytes exactly, where quantise_8bit(level / (N − 1)) could round a half the other way.
+      bytes[i] = static_cast<std::uint8_t>((level * 510 + top) / (2 * top));
     }
     if (clipped) ++out.clipped_pixels;
   }
@@ -154,9 +145,7 @@ DisplayedImage display_colorimetric(std::span<const Eigen::Array3d> CIE_RGB, int
   const Eigen::Vector3d white_display = space.RGB_to_XYZ * Eigen::Vector3d::Ones();
   const Eigen::Matrix3d CIE_RGB_to_XYZ = chromatic_adaptation_matrix(white_E, white_display, adaptation) * cie.RGB_to_XYZ;
 
-  DisplayedImage out;
-  out.width = width;
-  out.height = height;
+  DisplayedImage out{Image8(width, height), {}, {}, 0, 0.0};
   std::vector<float> buffer(3 * count);  // XYZ in, display encoding out (OCIO works in place)
   if (keep_float) out.display_linear.resize(3 * count);
   for (std::size_t p = 0; p < count; ++p) {
@@ -197,9 +186,8 @@ DisplayedImage display_colorimetric(std::span<const Eigen::Array3d> CIE_RGB, int
     throw Error(std::string("display_colorimetric: OpenColorIO \"") + entry.builtin + "\": " + e.what());
   }
 
-  out.rgb8.resize(3 * count);
-  for (std::size_t p = 0; p < count; ++p)
-    for (std::size_t c = 0; c < 3; ++c) out.rgb8[3 * p + c] = to_8bit(buffer[3 * p + c]);
+  std::uint8_t* bytes = out.image.data();
+  for (std::size_t i = 0; i < 3 * count; ++i) bytes[i] = quantise_8bit(buffer[i]);
   if (keep_float) out.display_encoded = std::move(buffer);
   return out;
 }

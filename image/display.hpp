@@ -30,6 +30,7 @@
 #include <string_view>
 #include <vector>
 
+#include "image/image.hpp"
 #include "spectral/colour/chromatic_adaptation.hpp"
 
 namespace specshade {
@@ -43,11 +44,9 @@ enum class DisplayMode {
 DisplayMode parse_display_mode(std::string_view name);
 std::string to_string(DisplayMode mode);
 
-// Paper mode result. rgb8 and levels hold 3 * width * height values, R, G, B per pixel.
+// Paper mode result. levels holds 3 * width * height values, R, G, B per pixel.
 struct QuantisedImage {
-  int width = 0;
-  int height = 0;
-  std::vector<std::uint8_t> rgb8;     // round(level · 255 / (N − 1)), for viewing today
+  Image8 image;                       // round(level · 255 / (N − 1)), for viewing today
   std::vector<std::uint16_t> levels;  // the device's level per channel, 0 … N − 1
   std::size_t clipped_pixels = 0;     // pixels with a channel < 0, > 1 or NaN
 };
@@ -60,11 +59,9 @@ struct QuantisedImage {
 QuantisedImage display_paper(std::span<const Eigen::Array3d> normalised_CIE_RGB, int width, int height,
                              int levels = 32);
 
-// Colorimetric mode result. rgb8 holds 3 * width * height values.
+// Colorimetric mode result.
 struct DisplayedImage {
-  int width = 0;
-  int height = 0;
-  std::vector<std::uint8_t> rgb8;     // round(255 · clamp(v, 0, 1)) of the display encoding v
+  Image8 image;  // quantise_8bit(v) of the display encoding v
   // Only with keep_float: the display's linear RGB (our double matrix, stored as float) and
   // OCIO's encoded output before clamping, 3 * width * height each; empty otherwise.
   std::vector<float> display_linear;

@@ -1,8 +1,11 @@
 #include "image/image.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
+#include "spectral/colour/colour_space.hpp"
 #include "spectral/errors.hpp"
 
 namespace specshade {
@@ -52,6 +55,55 @@ void ImageRGB::fill(const Eigen::Array3f& value) {
     values_[i + 1] = value[1];
     values_[i + 2] = value[2];
   }
+}
+
+// ---- Image8 ----
+
+Image8::Image8(int width, int height) : width_(width), height_(height) {
+  validate_image_size(width, height, "Image8");
+  rgb_.assign(3 * pixel_count(), 0);
+}
+
+Image8::Image8(int width, int height, std::vector<std::uint8_t> rgb)
+    : width_(width), height_(height), rgb_(std::move(rgb)) {
+  validate_image_size(width, height, "Image8");
+  if (rgb_.size() != 3 * pixel_count())
+    throw InvalidArgument("Image8: " + std::to_string(rgb_.size()) + " bytes of RGB for a " + std::to_string(width) +
+                          " x " + std::to_string(height) + " image, which needs " +
+                          std::to_string(3 * pixel_count()));
+}
+
+std::uint8_t quantise_8bit(double display_value) {
+  if (std::isnan(display_value)) return 0;
+  return static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(display_value, 0.0, 1.0)));
+}
+
+Image8 quantise_8bit(const ImageRGB& display_values) {
+  Image8 image(display_values.width(), display_values.height());
+  const float* values = display_values.data();
+  std::uint8_t* bytes = image.data();
+  for (std::size_t i = 0; i < 3 * image.pixel_count(); ++i) bytes[i] = quantise_8bit(values[i]);
+  return image;
+}
+
+Image8 encode_srgb8(const ImageRGB& linear) {
+  Image8 image(linear.width(), linear.height());
+  const float* values = linear.data();
+  std::uint8_t* bytes = image.data();
+  for (std::size_t i = 0; i < 3 * image.pixel_count(); ++i) {
+    const float v = values[i];
+    const double clamped = std::isnan(v) ? 0.0 : std::clamp(static_cast<double>(v), 0.0, 1.0);
+    bytes[i] = quantise_8bit(srgb_encode(clamped));
+  }
+  return image;
+}
+
+ImageRGB display_values(const Image8& image) {
+  ImageRGB values(image.width(), image.height());
+  float* out = values.data();
+  const std::uint8_t* bytes = image.data();
+  for (std::size_t i = 0; i < 3 * image.pixel_count(); ++i) out[i] = static_cast<float>(bytes[i]) / 255.0f;
+  return values;
 }
 
 // ---- SpectralImage ----

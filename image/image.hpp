@@ -1,6 +1,7 @@
 #pragma once
 // In-memory images: ImageRGB (three channels per pixel) for RGB renders, previews and
-// contact sheets, and SpectralImage (one value per pixel per wavelength band) for spectral
+// contact sheets, Image8 (three bytes per pixel) for what a display or a PNG file shows,
+// and SpectralImage (one value per pixel per wavelength band) for spectral
 // renders. Pixel (0, 0) is the top-left corner, x to the right, y downwards; storage is
 // row-major, top row first, channels (or bands) of a pixel adjacent.
 //
@@ -13,6 +14,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -57,6 +59,47 @@ class ImageRGB {
   int height_;
   std::vector<float> values_;
 };
+
+// An 8-bit RGB image: display bytes (sRGB-encoded values, a device's levels...) as a PNG
+// file or a report holds them. Same layout and size limits as ImageRGB, 3 bytes a pixel.
+class Image8 {
+ public:
+  // A width x height black image.
+  Image8(int width, int height);
+  // Takes `rgb` (3 bytes a pixel, row-major from the top row); throws InvalidArgument for a
+  // bad size or a buffer of the wrong length.
+  Image8(int width, int height, std::vector<std::uint8_t> rgb);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  std::size_t pixel_count() const { return static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_); }
+
+  // Interleaved R, G, B bytes, 3 * pixel_count() of them, row-major from the top row.
+  std::uint8_t* data() { return rgb_.data(); }
+  const std::uint8_t* data() const { return rgb_.data(); }
+  const std::vector<std::uint8_t>& bytes() const { return rgb_; }
+
+  bool operator==(const Image8&) const = default;
+
+ private:
+  int width_;
+  int height_;
+  std::vector<std::uint8_t> rgb_;
+};
+
+// The one conversion of a display value to a byte: round(255 · clamp(value, 0, 1)), halves
+// away from zero (std::lround); NaN gives 0.
+std::uint8_t quantise_8bit(double display_value);
+
+// quantise_8bit of every channel of an image of display values in [0, 1].
+Image8 quantise_8bit(const ImageRGB& display_values);
+
+// Linear RGB -> 8-bit sRGB-encoded bytes: quantise_8bit(srgb_encode(v)) with the IEC 61966-2-1
+// transfer function, v clamped to [0, 1] first (NaN becomes 0).
+Image8 encode_srgb8(const ImageRGB& linear);
+
+// byte / 255 of every channel: the display values 0…1 of an 8-bit image (for composing).
+ImageRGB display_values(const Image8& image);
 
 // A spectral image: for each pixel, one value per wavelength band (e.g. spectral radiance in
 // W·m⁻²·sr⁻¹ per band for an emissive render). Wavelengths in nm, finite, positive and

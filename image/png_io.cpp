@@ -1,104 +1,46 @@
 #include "image/png_io.hpp"
 
-#include <png.h>
+#include <spng.h>
 
 #include <algorithm>
 #include <cerrno>
-#include <cmath>
-#include <csetjmp>
-#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <sstream>
+#include <memory>
 
 #include "image/atomic_write.hpp"
-#include "spectral/colour/colour_space.hpp"
 #include "spectral/errors.hpp"
 
 namespace specshade {
 
-// libpng reports errors by longjmp to the setjmp in the function that created the png
-// struct (its C error model; throwing C++ exceptions through libpng's C frames is not safe).
-// A longjmp must not skip a C++ object with a non-trivial destructor ([csetjmp.syn]), so:
-// - encode_png / decode_png hold only plain locals, and allocate inside libpng with
-//   png_malloc (freed on both paths);
-// - the callbacks below hold no such objects either, and put messages into a fixed buffer;
-// - everything owning (strings, vectors, the output file) lives in the calling C++ frame.
-
 namespace {
 
-struct PngContext {
-  char message[256] = {};
+// libspng reports errors as return codes (no setjmp/longjmp), so the C++ here owns
+// everything with ordinary objects; the context is freed by its unique_ptr.
+struct ContextDeleter {
+  void operator()(spng_ctx* ctx) const { spng_ctx_free(ctx); }
 };
+using Context = std::unique_ptr<spng_ctx, ContextDeleter>;
 
-void set_message(PngContext* ctx, const char* text) {
-  if (ctx->message[0] == '\0' && text != ctx->message) std::snprintf(ctx->message, sizeof ctx->message, "%s", text);
+Context new_context(int flags, const std::string& what) {
+  Context ctx(spng_ctx_new(flags));
+  if (!ctx) throw Error(what + ": cannot create the libspng context");
+  return ctx;
 }
-
-void on_error(png_structp png, png_const_charp message) {
-  set_message(static_cast<PngContext*>(png_get_error_ptr(png)), message != nullptr ? message : "libpng error");
-  png_longjmp(png, 1);
-}
-
-void on_warning(png_structp, png_const_charp) {}  // warnings (e.g. a bad optional chunk) are not fatal
 
 // ---- writing ----
 
-struct PngWriteContext : PngContext {
-  std::ostream* out = nullptr;
-};
+// The sRGB chunk's recommended companions (PNG sec. 11.3.3.5): gAMA 1/2.2 and the cHRM of
+// the Rec. 709 primaries and D65, in units of 1e-5.
+constexpr std::uint32_t kSrgbGamma = 45455;
+constexpr spng_chrm_int kSrgbChromaticities{31270, 32900, 64000, 33000, 30000, 60000, 15000, 6000};
 
-void write_bytes(png_structp png, png_bytep data, png_size_t length) {
-  auto* ctx = static_cast<PngWriteContext*>(png_get_io_ptr(png));
-  errno = 0;
-  ctx->out->write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(length));
-  if (!*ctx->out) {
-    std::snprintf(ctx->message, sizeof ctx->message, "write failed: %s",
-                  errno != 0 ? std::strerror(errno) : "I/O error");
-    png_error(png, ctx->message);
-  }
-}
-
-void flush_bytes(png_structp png) {
-  auto* ctx = static_cast<PngWriteContext*>(png_get_io_ptr(png));
-  ctx->out->flush();
-}
-
-// Encodes the rows; false (with ctx->message) on failure. Plain locals only (see above).
-bool encode_png(PngWriteContext* ctx, png_uint_32 width, png_uint_32 height, png_bytepp rows, png_textp text,
-                int text_count, bool srgb) {
-  png_structp png =
-      png_create_write_struct(PNG_LIBPNG_VER_STRING, static_cast<PngContext*>(ctx), on_error, on_warning);
-  if (png == nullptr) {
-    set_message(ctx, "cannot create the libpng write structure");
-    return false;
-  }
-  png_infop info = png_create_info_struct(png);
-  if (info == nullptr) {
-    png_destroy_write_struct(&png, nullptr);
-    set_message(ctx, "cannot create the libpng info structure");
-    return false;
-  }
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    return false;
-  }
-  png_set_write_fn(png, ctx, write_bytes, flush_bytes);
-  png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
-  if (srgb) png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
-  if (text_count > 0) png_set_text(png, info, text, text_count);
-  png_set_rows(png, info, rows);
-  png_write_png(png, info, PNG_TRANSFORM_IDENTITY, nullptr);
-  png_destroy_write_struct(&png, &info);
-  return true;
-}
-
-void check_keyword(const std::string& path, const std::string& key) {
+void check_keyword(const std::string& what, const std::string& key) {
   const auto bad = [&](const std::string& why) {
-    throw InvalidArgument(path + ": PNG text keyword '" + key + "' " + why);
+    throw InvalidArgument(what + ": PNG text keyword '" + key + "' " + why);
   };
   if (key.empty() || key.size() > 79) bad("must have 1 to 79 characters");
   for (char c : key)
@@ -107,203 +49,108 @@ void check_keyword(const std::string& path, const std::string& key) {
   if (key.find("  ") != std::string::npos) bad("must not contain consecutive spaces");
 }
 
-// ---- reading ----
-
-struct PngReadContext : PngContext {
-  const unsigned char* data = nullptr;
-  std::size_t size = 0;
-  std::size_t offset = 0;
-  // Results, allocated with png_malloc inside decode_png; the caller copies and frees them.
-  png_structp png = nullptr;
-  png_infop info = nullptr;
-  png_bytep pixels = nullptr;
-  png_bytepp rows = nullptr;
-  png_uint_32 width = 0;
-  png_uint_32 height = 0;
-};
-
-void read_bytes(png_structp png, png_bytep out, png_size_t length) {
-  auto* ctx = static_cast<PngReadContext*>(png_get_io_ptr(png));
-  if (length > ctx->size - ctx->offset) png_error(png, "the file is truncated");
-  std::memcpy(out, ctx->data + ctx->offset, length);
-  ctx->offset += length;
-}
-
-void free_decoded(PngReadContext* ctx) {
-  if (ctx->png != nullptr) {
-    png_free(ctx->png, ctx->rows);
-    png_free(ctx->png, ctx->pixels);
-    png_destroy_read_struct(&ctx->png, &ctx->info, nullptr);
-  }
-  ctx->rows = nullptr;
-  ctx->pixels = nullptr;
-  ctx->png = nullptr;
-  ctx->info = nullptr;
-}
-
-// Decodes into ctx->pixels as 8-bit RGB; false (with ctx->message, everything freed) on
-// failure. On success ctx->png/info stay alive for the text chunks; free_decoded releases
-// them. Plain locals only (see above): state that changes after setjmp lives in *ctx.
-bool decode_png(PngReadContext* ctx) {
-  ctx->png = png_create_read_struct(PNG_LIBPNG_VER_STRING, static_cast<PngContext*>(ctx), on_error, on_warning);
-  if (ctx->png == nullptr) {
-    set_message(ctx, "cannot create the libpng read structure");
-    return false;
-  }
-  ctx->info = png_create_info_struct(ctx->png);
-  if (ctx->info == nullptr) {
-    png_destroy_read_struct(&ctx->png, nullptr, nullptr);
-    ctx->png = nullptr;
-    set_message(ctx, "cannot create the libpng info structure");
-    return false;
-  }
-  if (setjmp(png_jmpbuf(ctx->png))) {
-    free_decoded(ctx);
-    return false;
-  }
-  png_set_read_fn(ctx->png, ctx, read_bytes);
-  png_set_user_limits(ctx->png, static_cast<png_uint_32>(kMaxImageSide), static_cast<png_uint_32>(kMaxImageSide));
-  png_read_info(ctx->png, ctx->info);
-  ctx->width = png_get_image_width(ctx->png, ctx->info);
-  ctx->height = png_get_image_height(ctx->png, ctx->info);
-  const int colour_type = png_get_color_type(ctx->png, ctx->info);
-  const int bit_depth = png_get_bit_depth(ctx->png, ctx->info);
-  if (colour_type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(ctx->png);
-  if (colour_type == PNG_COLOR_TYPE_GRAY && bit_depth < 8) png_set_expand_gray_1_2_4_to_8(ctx->png);
-  if (bit_depth == 16) png_set_scale_16(ctx->png);
-  if ((colour_type & PNG_COLOR_MASK_ALPHA) != 0) png_set_strip_alpha(ctx->png);
-  if (colour_type == PNG_COLOR_TYPE_GRAY || colour_type == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(ctx->png);
-  png_set_interlace_handling(ctx->png);
-  png_read_update_info(ctx->png, ctx->info);
-  const png_size_t row_bytes = png_get_rowbytes(ctx->png, ctx->info);
-  if (row_bytes != 3 * static_cast<png_size_t>(ctx->width)) png_error(ctx->png, "unexpected row layout after conversion");
-  ctx->pixels = static_cast<png_bytep>(png_malloc(ctx->png, row_bytes * ctx->height));
-  ctx->rows = static_cast<png_bytepp>(png_malloc(ctx->png, sizeof(png_bytep) * ctx->height));
-  for (png_uint_32 y = 0; y < ctx->height; ++y) ctx->rows[y] = ctx->pixels + y * row_bytes;
-  png_read_image(ctx->png, ctx->rows);
-  png_read_end(ctx->png, ctx->info);
-  return true;
-}
-
-}  // namespace
-
-namespace {
-
-// The libpng structures for writing rgb, validated; `what` (the path, or "PNG" in memory)
-// prefixes the messages. Pointers into `rgb` and `options`, which must outlive it.
-struct PreparedPng {
-  std::vector<png_text> text;
-  std::vector<png_bytep> rows;
-};
-
-PreparedPng prepare_png(const std::string& what, int width, int height, const std::vector<std::uint8_t>& rgb,
-                        const PngWriteOptions& options) {
-  try {
-    validate_image_size(width, height, "PNG");
-  } catch (const InvalidArgument& e) {
-    throw InvalidArgument(what + ": " + e.what());
-  }
-  const std::size_t expected = 3 * static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-  if (rgb.size() != expected)
-    throw InvalidArgument(what + ": " + std::to_string(rgb.size()) + " bytes of RGB for a " + std::to_string(width) +
-                          " x " + std::to_string(height) + " image, which needs " + std::to_string(expected));
-  PreparedPng prepared;
-  prepared.text.resize(options.text.size());
+// The PNG file of `image`, in memory; `what` (the path, or "PNG") prefixes the messages.
+std::vector<std::uint8_t> encode(const std::string& what, const Image8& image, const PngWriteOptions& options) {
+  std::vector<spng_text> text(options.text.size());
   for (std::size_t i = 0; i < options.text.size(); ++i) {
     const auto& [key, value] = options.text[i];
     check_keyword(what, key);
     if (value.find('\0') != std::string::npos)
       throw InvalidArgument(what + ": PNG text '" + key + "' contains a NUL byte");
     const bool ascii = std::all_of(value.begin(), value.end(), [](char c) { return (c & 0x80) == 0; });
-    png_text& text = prepared.text[i];
-    text.compression = ascii ? PNG_TEXT_COMPRESSION_NONE : PNG_ITXT_COMPRESSION_NONE;
-    text.key = const_cast<char*>(key.c_str());
-    text.text = const_cast<char*>(value.c_str());
-    text.text_length = ascii ? value.size() : 0;
-    text.itxt_length = ascii ? 0 : value.size();
-    text.lang = nullptr;
-    text.lang_key = nullptr;
+    spng_text& chunk = text[i];
+    std::memcpy(chunk.keyword, key.c_str(), key.size() + 1);
+    chunk.type = ascii ? SPNG_TEXT : SPNG_ITXT;  // iTXt uncompressed, no language tag
+    chunk.length = value.size();
+    chunk.text = const_cast<char*>(value.c_str());
+    chunk.language_tag = const_cast<char*>("");
+    chunk.translated_keyword = const_cast<char*>("");
   }
-  prepared.rows.resize(static_cast<std::size_t>(height));
-  const std::size_t row_bytes = 3 * static_cast<std::size_t>(width);
-  for (std::size_t y = 0; y < prepared.rows.size(); ++y)
-    prepared.rows[y] = const_cast<png_bytep>(rgb.data() + y * row_bytes);
-  return prepared;
-}
 
-void encode_prepared(const std::string& what, int width, int height, PreparedPng& prepared, bool srgb,
-                     std::ostream& out) {
-  PngWriteContext ctx;
-  ctx.out = &out;
-  if (!encode_png(&ctx, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), prepared.rows.data(),
-                  prepared.text.empty() ? nullptr : prepared.text.data(), static_cast<int>(prepared.text.size()),
-                  srgb))
-    throw Error(what + ": cannot write PNG: " + ctx.message);
+  const Context ctx = new_context(SPNG_CTX_ENCODER, what);
+  const auto check = [&](int status, const char* step) {
+    if (status != 0) throw Error(what + ": cannot write PNG (" + step + "): " + spng_strerror(status));
+  };
+  check(spng_set_option(ctx.get(), SPNG_ENCODE_TO_BUFFER, 1), "buffer");
+  spng_ihdr ihdr{};
+  ihdr.width = static_cast<std::uint32_t>(image.width());
+  ihdr.height = static_cast<std::uint32_t>(image.height());
+  ihdr.bit_depth = 8;
+  ihdr.color_type = SPNG_COLOR_TYPE_TRUECOLOR;
+  check(spng_set_ihdr(ctx.get(), &ihdr), "IHDR");
+  if (options.srgb_chunk) {
+    check(spng_set_srgb(ctx.get(), 0), "sRGB");  // rendering intent 0: perceptual
+    check(spng_set_gama_int(ctx.get(), kSrgbGamma), "gAMA");
+    spng_chrm_int chromaticities = kSrgbChromaticities;
+    check(spng_set_chrm_int(ctx.get(), &chromaticities), "cHRM");
+  }
+  if (!text.empty()) check(spng_set_text(ctx.get(), text.data(), static_cast<std::uint32_t>(text.size())), "text");
+  check(spng_encode_image(ctx.get(), image.data(), image.bytes().size(), SPNG_FMT_PNG, SPNG_ENCODE_FINALIZE),
+        "image");
+  std::size_t length = 0;
+  int status = 0;
+  void* buffer = spng_get_png_buffer(ctx.get(), &length, &status);
+  check(status, "buffer");
+  const std::unique_ptr<void, decltype(&std::free)> owned(buffer, &std::free);
+  const auto* bytes = static_cast<const std::uint8_t*>(buffer);
+  return std::vector<std::uint8_t>(bytes, bytes + length);
 }
 
 }  // namespace
 
-void write_png_rgb8(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb,
-                    const PngWriteOptions& options) {
-  PreparedPng prepared = prepare_png(path, width, height, rgb, options);
+void write_png_rgb8(const std::string& path, const Image8& image, const PngWriteOptions& options) {
+  const std::vector<std::uint8_t> png = encode(path, image, options);
   AtomicFileWriter writer(path);
-  encode_prepared(path, width, height, prepared, options.srgb_chunk, writer.stream());
+  errno = 0;
+  writer.stream().write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
+  writer.stream().flush();
+  if (!writer.stream())
+    throw Error(path + ": cannot write PNG: write failed: " + (errno != 0 ? std::strerror(errno) : "I/O error"));
   writer.commit();
 }
 
-std::vector<std::uint8_t> encode_png_rgb8(int width, int height, const std::vector<std::uint8_t>& rgb,
-                                          const PngWriteOptions& options) {
-  const std::string what = "PNG";
-  PreparedPng prepared = prepare_png(what, width, height, rgb, options);
-  std::ostringstream out(std::ios::binary);
-  encode_prepared(what, width, height, prepared, options.srgb_chunk, out);
-  const std::string bytes = std::move(out).str();
-  return std::vector<std::uint8_t>(bytes.begin(), bytes.end());
+std::vector<std::uint8_t> encode_png_rgb8(const Image8& image, const PngWriteOptions& options) {
+  return encode("PNG", image, options);
 }
 
-PngImageRGB8 read_png_rgb8(const std::string& path) {
+PngImage read_png_rgb8(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw Error(path + ": cannot read: no such file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot read: " + std::strerror(errno));
   const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw Error(path + ": read failed");
-  if (bytes.size() < 8 || png_sig_cmp(bytes.data(), 0, 8) != 0) throw Error(path + ": not a PNG file (bad signature)");
+  static constexpr unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  if (bytes.size() < 8 || !std::equal(kSignature, kSignature + 8, bytes.begin()))
+    throw Error(path + ": not a PNG file (bad signature)");
 
-  PngReadContext ctx;
-  ctx.data = bytes.data();
-  ctx.size = bytes.size();
-  if (!decode_png(&ctx)) throw Error(path + ": malformed PNG: " + ctx.message);
-  // From here on only non-failing libpng calls; the guard frees on every path.
-  struct Release {
-    PngReadContext* ctx;
-    ~Release() { free_decoded(ctx); }
-  } release{&ctx};
+  const Context ctx = new_context(0, path);
+  const auto check = [&](int status) {
+    if (status != 0) throw Error(path + ": malformed PNG: " + spng_strerror(status));
+  };
+  check(spng_set_png_buffer(ctx.get(), bytes.data(), bytes.size()));
+  check(spng_set_image_limits(ctx.get(), static_cast<std::uint32_t>(kMaxImageSide),
+                              static_cast<std::uint32_t>(kMaxImageSide)));
+  spng_ihdr ihdr{};
+  check(spng_get_ihdr(ctx.get(), &ihdr));
+  std::size_t size = 0;
+  check(spng_decoded_image_size(ctx.get(), SPNG_FMT_RGB8, &size));
+  const int width = static_cast<int>(ihdr.width), height = static_cast<int>(ihdr.height);
+  if (size != 3 * static_cast<std::size_t>(width) * static_cast<std::size_t>(height))
+    throw Error(path + ": malformed PNG: unexpected decoded size");
+  std::vector<std::uint8_t> rgb(size);
+  check(spng_decode_image(ctx.get(), rgb.data(), rgb.size(), SPNG_FMT_RGB8, 0));
 
-  PngImageRGB8 result;
-  result.width = static_cast<int>(ctx.width);
-  result.height = static_cast<int>(ctx.height);
-  result.rgb.assign(ctx.pixels, ctx.pixels + 3 * static_cast<std::size_t>(ctx.width) * ctx.height);
-  result.has_srgb_chunk = png_get_valid(ctx.png, ctx.info, PNG_INFO_sRGB) != 0;
-  png_textp text = nullptr;
-  int text_count = 0;
-  png_get_text(ctx.png, ctx.info, &text, &text_count);
-  for (int i = 0; i < text_count; ++i) {
-    const std::size_t length = text[i].compression > 0 ? text[i].itxt_length : text[i].text_length;
-    result.text.emplace_back(text[i].key, std::string(text[i].text, length));
+  PngImage result{Image8(width, height, std::move(rgb)), {}, false};
+  std::uint8_t intent = 0;
+  result.has_srgb_chunk = spng_get_srgb(ctx.get(), &intent) == 0;
+  std::uint32_t text_count = 0;
+  if (spng_get_text(ctx.get(), nullptr, &text_count) == 0 && text_count > 0) {
+    std::vector<spng_text> text(text_count);
+    check(spng_get_text(ctx.get(), text.data(), &text_count));
+    for (const spng_text& chunk : text) result.text.emplace_back(chunk.keyword, std::string(chunk.text, chunk.length));
   }
   return result;
-}
-
-std::vector<std::uint8_t> encode_srgb8(const ImageRGB& linear) {
-  std::vector<std::uint8_t> bytes(3 * linear.pixel_count());
-  const float* values = linear.data();
-  for (std::size_t i = 0; i < bytes.size(); ++i) {
-    const float v = values[i];
-    const double clamped = std::isnan(v) ? 0.0 : std::clamp(static_cast<double>(v), 0.0, 1.0);
-    bytes[i] = static_cast<std::uint8_t>(std::lround(255.0 * srgb_encode(clamped)));
-  }
-  return bytes;
 }
 
 }  // namespace specshade

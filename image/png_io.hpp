@@ -1,5 +1,5 @@
 #pragma once
-// PNG input and output, 8-bit RGB (libpng 1.6 behind this header; callers see the standard
+// PNG input and output, 8-bit RGB (libspng behind this header; callers see the standard
 // library only). PNG is ISO/IEC 15948:2003 (W3C PNG, 2nd edition).
 //
 // Writing goes through a temporary file beside the target, renamed over it when complete
@@ -25,32 +25,24 @@ struct PngWriteOptions {
   bool srgb_chunk = false;
 };
 
-// Writes width x height 8-bit RGB pixels, `rgb` row-major from the top row, 3 bytes a pixel.
-// Throws InvalidArgument for a bad size, a buffer of the wrong length or a bad text keyword,
-// Error naming the path when the file cannot be written (with libpng's message if it fails).
-void write_png_rgb8(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb,
-                    const PngWriteOptions& options = {});
+// Writes the 8-bit RGB image.
+// Throws InvalidArgument for a bad text keyword, Error naming the path when the file cannot
+// be written (with the PNG library's message if it fails).
+void write_png_rgb8(const std::string& path, const Image8& image, const PngWriteOptions& options = {});
 
 // The same PNG as write_png_rgb8 would write, in memory (e.g. for a data: URL in an HTML
 // report). Throws InvalidArgument as write_png_rgb8 does, with "PNG" in place of the path.
-std::vector<std::uint8_t> encode_png_rgb8(int width, int height, const std::vector<std::uint8_t>& rgb,
-                                          const PngWriteOptions& options = {});
+std::vector<std::uint8_t> encode_png_rgb8(const Image8& image, const PngWriteOptions& options = {});
 
-struct PngImageRGB8 {
-  int width = 0;
-  int height = 0;
-  std::vector<std::uint8_t> rgb;  // 3 bytes a pixel, row-major from the top row
+struct PngImage {
+  Image8 image;
   std::vector<std::pair<std::string, std::string>> text;  // tEXt/zTXt/iTXt chunks, in file order
   bool has_srgb_chunk = false;
 };
 
-// Reads a PNG as 8-bit RGB: palette and grey are expanded, 16-bit is reduced to 8 bits,
-// alpha is dropped (not composited). Throws Error naming the path for a missing or
+// Reads a PNG as 8-bit RGB: palette and grey are expanded, 16-bit is reduced to 8 bits
+// (libspng keeps the high byte), alpha is dropped (not composited). Throws Error naming the path for a missing or
 // malformed file.
-PngImageRGB8 read_png_rgb8(const std::string& path);
-
-// Linear RGB -> 8-bit sRGB-encoded bytes (IEC 61966-2-1 transfer function), clamped to
-// [0, 1] and rounded to nearest; NaN becomes 0. For writing an ImageRGB with write_png_rgb8.
-std::vector<std::uint8_t> encode_srgb8(const ImageRGB& linear);
+PngImage read_png_rgb8(const std::string& path);
 
 }  // namespace specshade

@@ -1,6 +1,9 @@
 #pragma once
 // Base64 (RFC 4648 sec. 4: the standard alphabet A-Z a-z 0-9 + /, "=" padding, no line
 // breaks), for embedding PNG images in HTML as data: URLs (RFC 2397).
+// Written here because it is twenty lines and Debian 12 packages no maintained C++ base64
+// library (libb64 is unmaintained); OpenSSL's EVP_EncodeBlock would add a dependency the
+// engine has no other use for.
 
 #include <cstdint>
 #include <span>

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <string>
 
-#include "image/bitmap_font.hpp"
+#include "image/text_renderer.hpp"
 #include "spectral/errors.hpp"
 
 namespace specshade {
@@ -108,32 +108,34 @@ ImageRGB heat_map(std::span<const double> values, int width, int height, double 
 ImageRGB heat_map_with_colour_bar(std::span<const double> values, int width, int height, double max_value,
                                   const std::string& label) {
   const ImageRGB map = heat_map(values, width, height, max_value);
-  const int s = height >= 360 ? 2 : 1;  // text scale
+  const int s = height >= 360 ? 2 : 1;  // scale of the bar and its spacing
+  const int text_px = 11 * s;            // em size of the labels
+  const TextRenderer& text = label_text();
   const int margin = 6 * s;
   const int gap = 10 * s;
   const int bar_width = 14 * s;
   const int tick_length = 3 * s;
-  const int label_height = text_height(s);
+  const int label_height = text.line_height(text_px);
   const int bar_top = margin + label_height + 6 * s;
   constexpr int kTicks = 5;
   std::array<std::string, kTicks> tick_text;
   int widest_tick = 0;
   for (int k = 0; k < kTicks; ++k) {
     tick_text[static_cast<std::size_t>(k)] = tick_label(max_value * k / (kTicks - 1));
-    widest_tick = std::max(widest_tick, text_width(tick_text[static_cast<std::size_t>(k)], s));
+    widest_tick = std::max(widest_tick, text.measure(tick_text[static_cast<std::size_t>(k)], text_px).width);
   }
   const int total_height = std::max(height, bar_top + 80 * s + label_height / 2 + margin);
   const int bar_bottom = total_height - 1 - margin - label_height / 2;  // last row of the bar
   const int area_x = width + gap;
   const int area_width =
-      std::max(bar_width + tick_length + 2 * s + widest_tick, text_width(label, s)) + margin;
+      std::max(bar_width + tick_length + 2 * s + widest_tick, text.measure(label, text_px).width) + margin;
   ImageRGB image(area_x + area_width, total_height, Eigen::Array3f::Ones());
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) image.at(x, y) = map.at(x, y);
 
   const Eigen::Array3f ink = Eigen::Array3f::Constant(0.1f);
   const Eigen::Array3f frame = Eigen::Array3f::Constant(0.35f);
-  draw_text(image, area_x, margin, label, ink, s);
+  text.draw(image, area_x, margin, label, text_px, ink);
   fill_rect(image, area_x - 1, bar_top - 1, area_x + bar_width + 1, bar_bottom + 2, frame);
   for (int y = bar_top; y <= bar_bottom; ++y) {
     const double t = static_cast<double>(bar_bottom - y) / static_cast<double>(bar_bottom - bar_top);
@@ -144,8 +146,8 @@ ImageRGB heat_map_with_colour_bar(std::span<const double> values, int width, int
     const double t = static_cast<double>(k) / (kTicks - 1);
     const int y = static_cast<int>(std::lround(bar_bottom - t * (bar_bottom - bar_top)));
     fill_rect(image, bar_right, y - s / 2, bar_right + tick_length, y - s / 2 + s, ink);
-    draw_text(image, bar_right + tick_length + 2 * s, y - label_height / 2, tick_text[static_cast<std::size_t>(k)],
-              ink, s);
+    text.draw(image, bar_right + tick_length + 2 * s, y - label_height / 2, tick_text[static_cast<std::size_t>(k)],
+              text_px, ink);
   }
   return image;
 }

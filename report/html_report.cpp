@@ -85,17 +85,10 @@ std::string img_tag(const std::vector<std::uint8_t>& png, const std::string& alt
 std::string html_escape(const std::string& text) { return xml_escape(text); }
 
 std::vector<std::uint8_t> display_image_png(const ImageRGB& image) {
-  std::vector<std::uint8_t> bytes(3 * image.pixel_count());
-  const float* values = image.data();
-  for (std::size_t i = 0; i < bytes.size(); ++i) {
-    const float v = values[i];
-    const double clamped = std::isnan(v) ? 0.0 : std::clamp(static_cast<double>(v), 0.0, 1.0);
-    bytes[i] = static_cast<std::uint8_t>(std::lround(255.0 * clamped));
-  }
   PngWriteOptions options;
   options.srgb_chunk = true;
   options.text = {{"Software", "specshade"}};
-  return encode_png_rgb8(image.width(), image.height(), bytes, options);
+  return encode_png_rgb8(quantise_8bit(image), options);
 }
 
 ReportImage report_image(const ImageRGB& image, std::string caption, int display_width) {

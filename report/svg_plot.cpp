@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
+#include <fmt/format.h>
 #include <limits>
 #include <utility>
 
@@ -17,15 +17,12 @@ namespace {
 constexpr std::array<const char*, 10> kTab10 = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
                                                 "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
 
-std::string number(double value, const char* format = "%.2f") {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, value);
-  return buffer;
-}
+// Coordinates to 1/100 of a user unit.
+std::string number(double value) { return fmt::format("{:.2f}", value); }
 
 std::string tick_text(double value) {
   if (std::abs(value) < 1e-12) value = 0.0;  // -0 and rounding residue of the tick loop
-  return number(value, "%.6g");
+  return fmt::format("{:.6g}", value);
 }
 
 // Heckbert's nice number: 1, 2, 5 or 10 times a power of ten near x (> 0).

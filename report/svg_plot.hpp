@@ -1,5 +1,6 @@
 #pragma once
-// Small dependency-free SVG 1.1 charts for reports: a histogram, line plots and a scatter
+// Small dependency-free SVG 1.1 charts for reports (written here: Debian 12 packages no C++
+// plotting library that writes SVG text without a GUI toolkit or a Python runtime): a histogram, line plots and a scatter
 // plot (with an optional Pareto front, e.g. run time against error). Each function returns
 // one complete <svg> element with a viewBox (so it scales with its container), axes with
 // ticks and numeric labels, and XML-escaped text; it can be saved as an .svg file or put

@@ -7,4 +7,5 @@ specshade_add_library(shading
   PRIVATE nlohmann_json::nlohmann_json
   PRIVATE_HEADERS render/evaluation_paths.hpp render/exact_terms.hpp render/fresnel_integral_table.hpp
                   render/hero_band_sampler.hpp render/linear_basis_scene.hpp render/parallel_rows.hpp
-                  render/prepared_scene.hpp render/ray_hits.hpp render/shade.hpp)
+                  render/prepared_scene.hpp render/ray_hits.hpp render/shade.hpp
+                  scene/json_locations.hpp scene/scene_limits.hpp)

@@ -16,3 +16,8 @@ specshade_add_library(spectral
   SOURCES ${EMBEDDED_DATASETS_CPP}
   PUBLIC Eigen3::Eigen
   PRIVATE_HEADERS embedded_datasets.hpp)
+
+# fast_float (Debian libfast-float-dev): header-only, correctly rounded number parsing for
+# io/text_input.cpp; nothing to link.
+find_path(FAST_FLOAT_INCLUDE_DIR fast_float/fast_float.h REQUIRED)
+target_include_directories(specshade_spectral PRIVATE ${FAST_FLOAT_INCLUDE_DIR})

@@ -14,8 +14,8 @@
 #include <string>
 #include <string_view>
 
+#include "spectral/integration/tristimulus_weights.hpp"
 #include "spectral/spectral_distribution.hpp"
-#include "spectral/tristimulus.hpp"
 
 namespace specshade {
 
@@ -34,10 +34,9 @@ class PaperColours {
   double luminance_of_C_s() const { return luminance_of_C_s_; }
 
  private:
-  // C = to_space · (light × reflectance on the grid): the raw weights c̄ I Δλ, expressed in
-  // the space.
-  Eigen::Matrix<double, 3, Eigen::Dynamic> weights_;
-  SpectralShape shape_;
+  // C = weights_.matrix · (reflectance on the grid): the raw weights c̄ I Δλ (k = 1),
+  // expressed in the space.
+  TristimulusWeights weights_;
   Eigen::Vector3d C_s_;
   double luminance_of_C_s_;
 };

@@ -26,7 +26,7 @@ bool same_wavelengths(const std::vector<double>& a, const std::vector<double>& b
 
 // Matrix R (target x source) with values on target = R * values on source, for a table with
 // the given interpolation and extrapolation: interpolation_matrix, except that when every
-// target is a source wavelength or outside the source range (sub-sampling the 1 nm tables) R
+// target is a source wavelength or outside the source range (sub-sampling a finer table) R
 // is the selection it equals (every method returns node values exactly), at a fraction of the
 // cost.
 Eigen::MatrixXd resampling_matrix(const std::vector<double>& source, Interpolation interpolation,
@@ -46,46 +46,16 @@ Eigen::MatrixXd resampling_matrix(const std::vector<double>& source, Interpolati
   return R;
 }
 
-// CMF values on shape (rows: wavelengths, columns: the 3 channels).
-Eigen::MatrixXd cmfs_on(const MultiSpectralDistributions& cmfs, const SpectralShape& shape) {
-  const auto w = shape.wavelengths_nm();
-  if (same_wavelengths(cmfs.wavelengths_nm(), w)) return cmfs.values();
-  return resampling_matrix(cmfs.wavelengths_nm(), cmfs.interpolation(), cmfs.extrapolation(), w) * cmfs.values();
-}
-
-// Illuminant values on shape; S ≡ 1 for emissive samples (colour-science's default E).
-Eigen::VectorXd illuminant_on(const SpectralDistribution* illuminant, const SpectralShape& shape) {
-  if (illuminant == nullptr) return Eigen::VectorXd::Ones(static_cast<Eigen::Index>(shape.size()));
-  const auto values = illuminant->sample(shape.wavelengths_nm());
-  return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
-}
-
-// k = 100 / (l · Σ W) for an unnormalised table W (3 x bands); folds k into W.
-TristimulusWeights normalised(const SpectralShape& shape, Eigen::Matrix3Xd W, const Eigen::RowVector3d& luminance) {
-  const double white = luminance * W.rowwise().sum();
-  if (!std::isfinite(white) || !(white > 0.0))
-    throw InvalidArgument("tristimulus weights: the luminance of the white (l · Σ S c̄ = " + std::to_string(white) +
-                          ") over " + shape.to_string() + " is not positive; no normalisation k exists");
-  const double k = 100.0 / white;
-  W *= k;
-  if (!W.allFinite()) throw InvalidArgument("tristimulus weights: non-finite weights over " + shape.to_string());
-  return TristimulusWeights{shape, std::move(W), k};
-}
-
-// W = S c̄ Δλ on shape (Integration; ASTM E308 at 1 and 5 nm).
-Eigen::Matrix3Xd weights_integration(const MultiSpectralDistributions& cmfs, const SpectralDistribution* illuminant,
-                                     const SpectralShape& shape) {
-  const Eigen::MatrixXd c = cmfs_on(cmfs, shape);
-  const Eigen::VectorXd S = illuminant_on(illuminant, shape);
-  return (S.asDiagonal() * c).transpose() * shape.interval_nm;
+std::string weights_name(TristimulusMethod method, const SpectralShape& shape) {
+  return "tristimulus weights (" + to_string(method) + ", " + shape.to_string() + ")";
 }
 
 // ASTM E2022 weights for a 10 nm shape from the CMFs and illuminant aligned to 1 nm.
 Eigen::Matrix3Xd weights_ASTME2022(const MultiSpectralDistributions& cmfs, const SpectralDistribution* illuminant,
                                    const SpectralShape& shape) {
-  const SpectralShape shape_1nm{shape.start_nm, shape.end_nm, 1.0};
-  const Eigen::MatrixXd c = cmfs_on(cmfs, shape_1nm);
-  const Eigen::VectorXd S = illuminant_on(illuminant, shape_1nm);
+  const std::vector<double> wavelengths_1nm = SpectralShape{shape.start_nm, shape.end_nm, 1.0}.wavelengths_nm();
+  const Eigen::MatrixXd c = cmfs_at(cmfs, wavelengths_1nm);
+  const Eigen::VectorXd S = illuminant_at(illuminant, wavelengths_1nm);
   const auto interval = static_cast<std::size_t>(std::llround(shape.interval_nm));
   return tristimulus_weighting_factors_ASTME2022(c, S, interval).transpose();
 }
@@ -96,9 +66,9 @@ Eigen::Matrix3Xd checked(Eigen::Matrix3Xd XYZ) {
 }
 
 void check_weights(const TristimulusWeights& weights) {
-  if (static_cast<std::size_t>(weights.matrix.cols()) != weights.shape.size())
-    throw InvalidArgument("tristimulus weights: " + std::to_string(weights.matrix.cols()) + " columns for " +
-                          std::to_string(weights.shape.size()) + " wavelengths of " + weights.shape.to_string());
+  if (static_cast<std::size_t>(weights.matrix.cols()) != weights.wavelengths_nm.size())
+    throw InvalidArgument(weights.name + ": " + std::to_string(weights.matrix.cols()) + " columns for " +
+                          std::to_string(weights.wavelengths_nm.size()) + " wavelengths");
 }
 
 constexpr std::array kTristimulusMethodNames{EnumName<TristimulusMethod>{TristimulusMethod::Integration, "integration"},
@@ -120,12 +90,13 @@ TristimulusWeights tristimulus_weights(const MultiSpectralDistributions& cmfs, c
     throw InvalidArgument("tristimulus weights: colour-matching functions '" + cmfs.name() + "' have " +
                           std::to_string(cmfs.channel_count()) + " channels, expected 3");
   if (!luminance.allFinite()) throw InvalidArgument("tristimulus weights: non-finite luminance row");
-  if (method == TristimulusMethod::Integration) return normalised(shape, weights_integration(cmfs, illuminant, shape), luminance);
-
-  // ASTM E308-15: 1 and 5 nm are sums of the 1 nm tables sub-sampled; 10 and 20 nm use the
-  // ASTM E2022-11 weighting factors.
-  if (interval_is(shape, 1.0) || interval_is(shape, 5.0))
-    return normalised(shape, weights_integration(cmfs, illuminant, shape), luminance);
+  // Integration, and ASTM E308-15 at 1 and 5 nm: sums of the 1 nm tables sub-sampled; E308 at
+  // 10 and 20 nm uses the ASTM E2022-11 weighting factors.
+  if (method == TristimulusMethod::Integration || interval_is(shape, 1.0) || interval_is(shape, 5.0)) {
+    TristimulusWeights weights = point_sampling_weights(cmfs, illuminant, shape, weights_name(method, shape));
+    normalise(weights, luminance, 100.0);
+    return weights;
+  }
   const bool at_10nm = interval_is(shape, 10.0), at_20nm = interval_is(shape, 20.0);
   if (!at_10nm && !at_20nm)
     throw InvalidArgument("tristimulus weights: ASTM E308 is defined for 1, 5, 10 and 20 nm intervals, got " +
@@ -134,13 +105,15 @@ TristimulusWeights tristimulus_weights(const MultiSpectralDistributions& cmfs, c
     throw InvalidArgument("tristimulus weights: ASTM E308 at 10 and 20 nm needs a range starting and ending at "
                           "multiples of 10 nm, got " + shape.to_string() + " (use the integration method)");
   const SpectralShape shape_10nm{shape.start_nm, shape.end_nm, 10.0};
-  const Eigen::Matrix3Xd W10 = weights_ASTME2022(cmfs, illuminant, shape_10nm);
-  if (at_10nm) return normalised(shape, W10, luminance);
+  TristimulusWeights weights{weights_name(method, shape_10nm), shape_10nm, shape_10nm.wavelengths_nm(),
+                             weights_ASTME2022(cmfs, illuminant, shape_10nm), 1.0};
+  normalise(weights, luminance, 100.0);
   // 20 nm: the E308 interpolation of the sample to 10 nm, folded in. Its rows sum to 1, so k
   // is that of the 10 nm table.
-  auto weights = normalised(shape_10nm, W10, luminance);
-  weights.matrix = weights.matrix * interpolation_matrix_ASTME308_20nm_to_10nm(shape.size());
+  if (at_20nm) weights.matrix = weights.matrix * interpolation_matrix_ASTME308_20nm_to_10nm(shape.size());
+  weights.name = weights_name(method, shape);
   weights.shape = shape;
+  weights.wavelengths_nm = shape.wavelengths_nm();
   return weights;
 }
 
@@ -151,7 +124,7 @@ TristimulusWeights tristimulus_weights(Observer observer, const SpectralDistribu
 
 Eigen::Vector3d sd_to_XYZ(const SpectralDistribution& sample, const TristimulusWeights& weights) {
   check_weights(weights);
-  const auto w = weights.shape.wavelengths_nm();
+  const std::vector<double>& w = weights.wavelengths_nm;
   const std::vector<double> values = same_wavelengths(sample.wavelengths_nm(), w) ? sample.values() : sample.sample(w);
   const Eigen::Map<const Eigen::VectorXd> v(values.data(), static_cast<Eigen::Index>(values.size()));
   return checked(weights.matrix * v);
@@ -159,7 +132,7 @@ Eigen::Vector3d sd_to_XYZ(const SpectralDistribution& sample, const TristimulusW
 
 Eigen::Matrix3Xd msds_to_XYZ(const MultiSpectralDistributions& samples, const TristimulusWeights& weights) {
   check_weights(weights);
-  const auto w = weights.shape.wavelengths_nm();
+  const std::vector<double>& w = weights.wavelengths_nm;
   if (same_wavelengths(samples.wavelengths_nm(), w)) return checked(weights.matrix * samples.values());
   // Resampling is linear: W · (M · V) = (W · M) · V with M the interpolation matrix.
   const Eigen::MatrixXd M =
@@ -173,7 +146,7 @@ Eigen::Matrix3Xd XYZ_from_sampled(const Eigen::Ref<const Eigen::MatrixXd>& value
   check_weights(weights);
   if (values_on_shape.rows() != weights.matrix.cols())
     throw InvalidArgument("tristimulus values: " + std::to_string(values_on_shape.rows()) + " values per sample for " +
-                          std::to_string(weights.matrix.cols()) + " wavelengths of " + weights.shape.to_string());
+                          std::to_string(weights.matrix.cols()) + " wavelengths of " + weights.name);
   // A NaN or Inf in the input makes its column non-finite, which checked() reports: one pass
   // over the 3 x N result instead of a second pass over the bands x N input.
   return checked(weights.matrix * values_on_shape);

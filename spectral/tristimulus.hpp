@@ -40,6 +40,7 @@
 #include <string_view>
 
 #include "spectral/cmfs.hpp"
+#include "spectral/integration/tristimulus_weights.hpp"
 #include "spectral/spectral_distribution.hpp"
 #include "spectral/spectral_shape.hpp"
 
@@ -54,17 +55,11 @@ enum class TristimulusMethod {
 TristimulusMethod parse_tristimulus_method(std::string_view name);
 std::string to_string(TristimulusMethod method);
 
-// Linear weights: tristimulus = matrix * (sample values on shape.wavelengths_nm()).
-struct TristimulusWeights {
-  SpectralShape shape;                              // grid the sample must be given on
-  Eigen::Matrix<double, 3, Eigen::Dynamic> matrix;  // 3 x shape.size()
-  double k = 1.0;                                   // normalisation factor folded into matrix
-};
-
-// Weights for any 3-channel colour-matching functions (x̄ȳz̄, CIE 1931 r̄ḡb̄, ...) with luminance
-// row l (Y = l · (c1, c2, c3); (0, 1, 0) for XYZ, (0.17697, 0.81240, 0.01063) / 0.17697 for CIE
-// 1931 RGB). illuminant == nullptr means emissive. Throws InvalidArgument for CMFs without 3
-// channels, an invalid shape, an unsupported E308 interval, or when l · Σ S c̄ is not > 0.
+// Weights (tristimulus_weights.hpp) on the wavelengths of shape for any 3-channel
+// colour-matching functions (x̄ȳz̄, CIE 1931 r̄ḡb̄, ...) with luminance row l (Y = l · (c1, c2,
+// c3); (0, 1, 0) for XYZ, (0.17697, 0.81240, 0.01063) / 0.17697 for CIE 1931 RGB).
+// illuminant == nullptr means emissive. Throws InvalidArgument for CMFs without 3 channels, an
+// invalid shape, an unsupported E308 interval, or when l · Σ S c̄ is not > 0.
 TristimulusWeights tristimulus_weights(const MultiSpectralDistributions& cmfs, const Eigen::RowVector3d& luminance,
                                        const SpectralDistribution* illuminant, TristimulusMethod method,
                                        const SpectralShape& shape);
@@ -72,16 +67,16 @@ TristimulusWeights tristimulus_weights(const MultiSpectralDistributions& cmfs, c
 TristimulusWeights tristimulus_weights(Observer observer, const SpectralDistribution* illuminant,
                                        TristimulusMethod method, const SpectralShape& shape);
 
-// Tristimulus values of one sample: the sample aligned to weights.shape (its own interpolation
-// and extrapolation), then weights.matrix · values.
+// Tristimulus values of one sample: the sample aligned to weights.wavelengths_nm (its own
+// interpolation and extrapolation), then weights.matrix · values.
 Eigen::Vector3d sd_to_XYZ(const SpectralDistribution& sample, const TristimulusWeights& weights);
 
 // Tristimulus values of every channel of samples (3 x channel_count): the resampling of their
-// common grid to weights.shape is folded into the weights, then one matrix product. Equal to
+// common grid to weights.wavelengths_nm is folded into the weights, then one matrix product. Equal to
 // sd_to_XYZ of each channel up to rounding.
 Eigen::Matrix3Xd msds_to_XYZ(const MultiSpectralDistributions& samples, const TristimulusWeights& weights);
 
-// Fast path for samples already on weights.shape: one column per sample (shape.size() x N).
+// Fast path for samples already on weights.wavelengths_nm: one column per sample (nodes x N).
 // Throws InvalidArgument for a wrong row count or non-finite values.
 Eigen::Matrix3Xd XYZ_from_sampled(const Eigen::Ref<const Eigen::MatrixXd>& values_on_shape,
                                   const TristimulusWeights& weights);

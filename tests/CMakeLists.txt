@@ -10,6 +10,10 @@ target_link_libraries(specshade_tests PRIVATE specshade_cli nlohmann_json::nlohm
 target_compile_definitions(specshade_tests PRIVATE
   SPECSHADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SPECSHADE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# GoogleTest, Eigen and the standard headers most tests include, parsed once instead of in
+# each of the ~45 files (measured: ~3 s less per file, 12 s for the header itself).
+target_precompile_headers(specshade_tests PRIVATE
+  <gtest/gtest.h> <Eigen/Core> <algorithm> <cmath> <filesystem> <fstream> <sstream> <string> <vector>)
 gtest_discover_tests(specshade_tests DISCOVERY_TIMEOUT 60)
 
 # find_package(specshade) works for a consumer project after cmake --install.
@@ -26,6 +30,8 @@ add_test(NAME layer_rule
 # The program itself: exit status and output of the README's main job.
 add_test(NAME cli_colour_default COMMAND specshade colour)
 set_tests_properties(cli_colour_default PROPERTIES PASS_REGULAR_EXPRESSION "^sample,X,Y,Z,x,y,L,a,b,R,G,B")
+add_test(NAME cli_version COMMAND specshade --version)
+set_tests_properties(cli_version PROPERTIES PASS_REGULAR_EXPRESSION "^specshade ${PROJECT_VERSION}\n$")
 add_test(NAME cli_bad_option COMMAND specshade colour --observer cie2100)
 set_tests_properties(cli_bad_option PROPERTIES WILL_FAIL TRUE)
 # The paper's figures, written as PNG and EXR into the build tree.
@@ -34,7 +40,7 @@ set_tests_properties(cli_figures PROPERTIES PASS_REGULAR_EXPRESSION "fig13.png")
 
 # The HTML report renders in headless Chromium: the gtest writes a sample report into the
 # build tree, then tests/report_browser_test.sh opens it (fails when chromium is missing;
-# .ci/debian-packages installs it).
+# .ci/install-test-dependencies installs it, listed in .ci/debian-test-packages).
 add_test(NAME report_sample_html
          COMMAND specshade_tests --gtest_filter=ReportHtml.WritesSampleReportForTheBrowserTest)
 set_tests_properties(report_sample_html PROPERTIES

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -246,6 +247,28 @@ TEST(CgatsReader, StreamTextAndFileAgree) {
   EXPECT_EQ(from_text.distributions.values(), from_file.distributions.values());
   EXPECT_EQ(from_stream.distributions.values(), from_file.distributions.values());
   EXPECT_EQ(from_text.metadata, from_file.metadata);
+}
+
+// The number rule of text_input.hpp, the same for CSV (tests/csv_reader_test.cpp).
+TEST(CgatsReader, NonFiniteAndOutOfRangeValues) {
+  const auto message_for = [](const std::string& value) {
+    return parse_error("CTI3\nBEGIN_DATA_FORMAT\nSAMPLE_ID SPEC_400\nEND_DATA_FORMAT\nBEGIN_DATA\n1 " + value +
+                       "\nEND_DATA\n")
+        .message();
+  };
+  for (const std::string value : {"nan", "-Infinity", "+INF", "1.#INF", "-1.#IND", "1.#QNAN", "nan(ind)"})
+    EXPECT_EQ(message_for(value), "set 1, field 'SPEC_400': '" + value + "' is not a finite number");
+  for (const std::string value : {"1e999", "-1e400", "1e-400"})
+    EXPECT_EQ(message_for(value), "set 1, field 'SPEC_400': expected a number, found '" + value +
+                                      "', beyond the range of double");
+  for (const std::string value : {"+-inf", "1.#", "nan(", "0x1p3"})
+    EXPECT_EQ(message_for(value), "set 1, field 'SPEC_400': expected a number, found '" + value + "'");
+  // Emission values are not rescaled: the subnormal is read as it is written.
+  const SpectralTable subnormal = read_cgats_text(
+      "CTI3\nMEAS_TYPE EMISSION\nBEGIN_DATA_FORMAT\nSAMPLE_ID SPEC_400 SPEC_410\nEND_DATA_FORMAT\nBEGIN_DATA\n1 4.9e-324 0\n"
+      "END_DATA\n",
+      "subnormal.ti3");
+  EXPECT_EQ(subnormal.distributions.values()(0, 0), std::numeric_limits<double>::denorm_min());
 }
 
 TEST(CgatsReader, ErrorsNameFileLineAndExpectation) {

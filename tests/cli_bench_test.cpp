@@ -1,4 +1,4 @@
-// `specshade bench` and the render options of issue 5 (`--path exact|auto`, `--explain`)
+// `specshade bench` and the render options of the exact path (`--path exact|auto`, `--explain`)
 // in-process, on small images: the JSON tables, the picks, the report.
 #include <gtest/gtest.h>
 

@@ -37,7 +37,7 @@ TEST_F(CliRender, RendersASceneToExrPngAndSpectralExr) {
   EXPECT_NEAR(exr.chromaticities.red_xy.x(), rgb_colour_space("cie-rgb").primary_red_xy.x(), 1e-6);
   EXPECT_NEAR(exr.chromaticities.white_xy.x(), 1.0 / 3.0, 1e-6);
   const auto png = read_png_rgb8(path("a.png"));
-  EXPECT_EQ(png.width, 256);
+  EXPECT_EQ(png.image.width(), 256);
   const auto spectral = read_spectral_exr(path("s.exr"));
   EXPECT_EQ(spectral.band_count(), 81u);
   EXPECT_NE(err.find("on the spectral path"), std::string::npos);
@@ -60,9 +60,9 @@ TEST_F(CliRender, FiguresWritesEverySheet) {
   for (int n = 5; n <= 13; ++n) {
     const std::string id = (n < 10 ? "fig0" : "fig") + std::to_string(n);
     const auto png = read_png_rgb8(path("figs/" + id + ".png"));
-    EXPECT_GT(png.width, 40) << id;
+    EXPECT_GT(png.image.width(), 40) << id;
     const auto exr = read_exr_rgb(path("figs/" + id + ".exr"));
-    EXPECT_EQ(exr.image.width(), png.width) << id;
+    EXPECT_EQ(exr.image.width(), png.image.width()) << id;
   }
   EXPECT_EQ(run_cli({"figures", "--out", path("figs"), "--only", "fig99"}, &err), 1);
 }

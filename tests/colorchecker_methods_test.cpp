@@ -1,5 +1,5 @@
-// Integration methods against error on the ColorChecker (analysis/colorchecker_methods.hpp,
-// issue 5): 1 nm brute force is the reference, E308 at 10 nm stays within ~1e-3 ΔE00 under
+// Integration methods against error on the ColorChecker (analysis/colorchecker_methods.hpp):
+// 1 nm brute force is the reference, E308 at 10 nm stays within ~1e-3 ΔE00 under
 // D65, point sampling at 10 / 20 nm fails under the fluorescent lamps, and the choice of the
 // fastest method meeting a tolerance. No assertion here depends on a time; the table of
 // times and errors is printed for the record.
@@ -76,7 +76,7 @@ TEST(ColorCheckerMethods, ErrorsOfTheStandardAndOfPointSampling) {
   for (const char* name : {"D65", "A", "F2", "F11"}) tables.push_back(evaluate_colorchecker_methods(illuminant(name), untimed()));
   const auto& d65 = tables[0];
   const auto& a = tables[1];
-  ASSERT_EQ(d65.size(), issue5_methods().size());
+  ASSERT_EQ(d65.size(), studied_integration_methods().size());
   for (const auto& rows : tables) {
     EXPECT_LE(row_named(rows, "brute force 1 nm").delta_E00_max, 1e-10);
     for (const MethodRow& row : rows) {
@@ -192,11 +192,11 @@ TEST(ColorCheckerMethods, RejectsUnsupportedParameters) {
   EXPECT_THROW(prepare_method({MethodFamily::BruteForce, 3}, light, colorchecker()), InvalidArgument);
 }
 
-// The table of issue 5 for the four lights, timed (times are printed, never asserted).
+// The study's table for the four lights, timed (times are printed, never asserted).
 TEST(ColorCheckerMethods, PrintsTheTimedTableForFourLights) {
   for (const char* name : {"D65", "A", "F2", "F11"}) {
     const auto rows = evaluate_colorchecker_methods(illuminant(name));
-    ASSERT_EQ(rows.size(), issue5_methods().size());
+    ASSERT_EQ(rows.size(), studied_integration_methods().size());
     std::printf("[ measured ] ColorChecker under %s (CIE 1931 2 deg, 380-780 nm, vs 1 nm brute force):\n", name);
     const std::string table = format_method_table(rows);
     std::size_t begin = 0;

@@ -1,19 +1,20 @@
-// The bitmap font and contact sheets: every glyph present and distinct, text measured as
-// drawn, sheets laid out as documented with a label under every tile.
+// Labels through FreeType and contact sheets: ink inside the measured box, Greek letters and
+// subscripts drawn, clear errors for a missing font, titles wrapped rather than cut, sheets
+// laid out as documented with a label under every tile.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
-#include <set>
+#include <fstream>
 #include <string>
 #include <vector>
 
-#include "image/bitmap_font.hpp"
 #include "image/contact_sheet.hpp"
 #include "image/image.hpp"
 #include "image/png_io.hpp"
+#include "image/text_renderer.hpp"
 #include "spectral/errors.hpp"
 
 namespace specshade {
@@ -47,100 +48,138 @@ Box find(const ImageRGB& image, const Eigen::Array3f& colour, int x0 = 0, int y0
   return box;
 }
 
-// ---- Font ----
+// Bounding box of the pixels differing from `background` (ink, anti-aliased edges included)
+// inside [x0, x1) x [y0, y1).
+Box ink(const ImageRGB& image, const Eigen::Array3f& background, int x0 = 0, int y0 = 0, int x1 = -1, int y1 = -1) {
+  if (x1 < 0) x1 = image.width();
+  if (y1 < 0) y1 = image.height();
+  Box box;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x)
+      if ((image.at(x, y) != background).any()) {
+        box.x0 = std::min(box.x0, x);
+        box.y0 = std::min(box.y0, y);
+        box.x1 = std::max(box.x1, x);
+        box.y1 = std::max(box.y1, y);
+        ++box.count;
+      }
+  return box;
+}
 
-TEST(ContactSheetFont, EveryPrintableGlyphHasInkExceptSpace) {
-  for (int c = 32; c <= 126; ++c) {
-    const auto& rows = glyph_rows(static_cast<char>(c));
-    int lit = 0;
-    for (std::uint8_t row : rows) {
-      EXPECT_EQ(row & ~0x1F, 0) << "glyph " << c << " uses more than 5 columns";
-      lit += __builtin_popcount(row);
-    }
-    if (c == ' ') {
-      EXPECT_EQ(lit, 0);
-    } else {
-      EXPECT_GT(lit, 0) << "glyph '" << static_cast<char>(c) << "' is blank";
-    }
+// ---- Text ----
+
+TEST(ContactSheetText, TheLabelFontIsTheConfiguredFile) {
+  const std::string path = label_font_path();
+  EXPECT_TRUE(std::filesystem::is_regular_file(path)) << path;
+  EXPECT_EQ(label_text().font_path(), path);
+}
+
+TEST(ContactSheetText, AMissingOrBadFontFileGivesAClearError) {
+  const std::string missing = "/nonexistent/specshade/NoSuchFont.ttf";
+  try {
+    TextRenderer renderer(missing);
+    FAIL() << "no error for a missing font";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(missing), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no such file"), std::string::npos) << e.what();
   }
-}
-
-TEST(ContactSheetFont, GlyphsDifferPairwise) {
-  std::set<std::array<std::uint8_t, kGlyphHeight>> seen;
-  for (int c = 32; c <= 126; ++c)
-    EXPECT_TRUE(seen.insert(glyph_rows(static_cast<char>(c))).second)
-        << "glyph '" << static_cast<char>(c) << "' repeats an earlier one";
-  EXPECT_EQ(seen.size(), 95u);
-  // And drawn, they differ too (draw_text uses the same table, bit 4 leftmost).
-  std::set<std::vector<float>> drawn;
-  for (int c = 33; c <= 126; ++c) {
-    ImageRGB image(kGlyphWidth, kGlyphHeight);
-    draw_text(image, 0, 0, std::string(1, static_cast<char>(c)), kWhite);
-    drawn.insert(std::vector<float>(image.data(), image.data() + 3 * image.pixel_count()));
+  const std::string not_font =
+      (std::filesystem::temp_directory_path() / ("specshade_not_a_font_" + std::to_string(::getpid()) + ".ttf")).string();
+  { std::ofstream(not_font) << "not a font\n"; }
+  try {
+    TextRenderer renderer(not_font);
+    FAIL() << "no error for a text file";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("not a font file"), std::string::npos) << e.what();
   }
-  EXPECT_EQ(drawn.size(), 94u);
+  std::filesystem::remove(not_font);
 }
 
-TEST(ContactSheetFont, OutsideTheRangeDrawsAQuestionMark) {
-  EXPECT_EQ(glyph_rows('\x7f'), glyph_rows('?'));
-  EXPECT_EQ(glyph_rows('\n'), glyph_rows('?'));
-  EXPECT_EQ(glyph_rows(static_cast<char>(0xE9)), glyph_rows('?'));
-  EXPECT_EQ(text_length("\xCE\xBB nm"), 4);  // "λ nm": one character for the two-byte λ
-  EXPECT_EQ(text_length("\tA"), 2);
-  ImageRGB a(40, 8), b(40, 8);
-  draw_text(a, 0, 0, "\xCE\xBB=\x01", kWhite);
-  draw_text(b, 0, 0, "?=?", kWhite);
-  EXPECT_EQ(a, b);
-}
-
-TEST(ContactSheetFont, TextWidthMatchesWhatIsDrawn) {
-  EXPECT_EQ(text_width("", 1), 0);
-  EXPECT_EQ(text_width("A", 1), 5);
-  EXPECT_EQ(text_width("AB", 1), 11);
-  EXPECT_EQ(text_width("AB", 3), 33);
-  EXPECT_EQ(text_height(2), 14);
-  EXPECT_THROW(text_width("A", 0), InvalidArgument);
-  for (int scale : {1, 2, 3}) {
-    // 'M' and 'H' use both outer columns and all seven rows: ink spans exactly text_width.
-    for (const std::string text : {"M", "HM", "MHHM", "Hello, World M"}) {
-      ImageRGB image(300, 40);
-      draw_text(image, 7, 5, text, kWhite, scale);
-      const Box box = find(image, kWhite);
-      ASSERT_FALSE(box.empty());
-      EXPECT_EQ(box.x0, 7);
-      EXPECT_EQ(box.y0, 5);
-      EXPECT_EQ(box.width(), text_width(text, scale)) << text;  // each starts with H or M, ends in M
-      EXPECT_EQ(box.height(), text_height(scale)) << text;
+TEST(ContactSheetText, InkLiesInsideItsBox) {
+  const TextRenderer& text = label_text();
+  for (int size : {11, 16, 32})
+    for (const std::string label : {"Hg", "\xCE\xB8 \xCE\xBB \xCE\x94" "E", "t\xE2\x82\x95 = 0.2, t\xE2\x82\x9A = 0",
+                                    "(R\xC2\xB7V)\xC2\xB2\xE2\x81\xB0", "jpqy|"}) {
+      const TextBox box = text.measure(label, size);
+      ASSERT_GT(box.width, 0) << label;
+      EXPECT_EQ(box.height, text.line_height(size));
+      ImageRGB image(box.width + 20, box.height + 20);
+      text.draw(image, 7, 5, label, size, kWhite);
+      const Box drawn = ink(image, kBlack);
+      ASSERT_FALSE(drawn.empty()) << label;
+      EXPECT_GE(drawn.x0, 7) << label << " at " << size;
+      EXPECT_GE(drawn.y0, 5) << label << " at " << size;
+      EXPECT_LT(drawn.x1, 7 + box.width) << label << " at " << size;
+      EXPECT_LT(drawn.y1, 5 + box.height) << label << " at " << size;
+      // The box is tight: at most the side bearings are left blank.
+      EXPECT_LE(drawn.x0 - 7, size / 4) << label << " at " << size;
+      EXPECT_LE(7 + box.width - 1 - drawn.x1, size / 4) << label << " at " << size;
+      EXPECT_GT(drawn.height(), box.height / 2) << label << " at " << size;
     }
-  }
-  // Advancing by text_width + one scaled column continues a string seamlessly.
-  ImageRGB whole(100, 10), parts(100, 10);
-  draw_text(whole, 0, 0, "ab12", kWhite, 1);
-  draw_text(parts, 0, 0, "ab", kWhite, 1);
-  draw_text(parts, text_width("ab", 1) + 1, 0, "12", kWhite, 1);
-  EXPECT_EQ(whole, parts);
 }
 
-TEST(ContactSheetFont, ClipsAtTheImageEdges) {
-  ImageRGB image(10, 6);
-  EXPECT_NO_THROW(draw_text(image, -3, -2, "WW", kWhite, 2));
-  EXPECT_NO_THROW(draw_text(image, 8, 4, "long text off the edge", kWhite, 3));
-  EXPECT_NO_THROW(draw_text(image, -2000000000, 0, "far", kWhite));
-  EXPECT_FALSE(find(image, kWhite).empty());
-  EXPECT_THROW(draw_text(image, 0, 0, "x", kWhite, 0), InvalidArgument);
-  EXPECT_THROW(draw_text(image, 0, 0, "x", kWhite, 65), InvalidArgument);
+TEST(ContactSheetText, WiderTextMeasuresWider) {
+  const TextRenderer& text = label_text();
+  const int short_title = text.measure("Fig. 9", 16).width;
+  const int full_title = text.measure("Fig. 9: translucent before opaque", 16).width;
+  EXPECT_GT(short_title, 0);
+  EXPECT_GT(full_title, 3 * short_title);
+  EXPECT_GT(text.measure("Fig. 9", 32).width, short_title + short_title / 2);
+  EXPECT_EQ(text.measure("", 16).width, 0);
+  EXPECT_EQ(text.measure("x", 16).height, text.measure("\xCE\xB8\xC2\xB2", 16).height);
+  EXPECT_THROW(text.measure("x", 3), InvalidArgument);
+  EXPECT_THROW(text.measure("x", 257), InvalidArgument);
 }
 
-TEST(ContactSheetFont, FitText) {
-  EXPECT_EQ(fit_text("short", 100, 1), "short");
-  EXPECT_EQ(fit_text("exactly", text_width("exactly", 1), 1), "exactly");
-  const std::string cut = fit_text("a rather long label", 59, 1);  // 10 characters fit
-  EXPECT_EQ(cut, "a rather..");
-  EXPECT_LE(text_width(cut, 1), 59);
-  EXPECT_EQ(fit_text("abcdef", 11, 1), "ab");  // two fit: no room for ".."
-  EXPECT_EQ(fit_text("abcdef", 3, 1), "");
-  EXPECT_EQ(fit_text("\xCE\xBB\xCE\xBB\xCE\xBB\xCE\xBB", 17, 1), "\xCE\xBB..");  // whole UTF-8 characters
-  EXPECT_EQ(fit_text("abcdef", 34, 2), "a..");
+TEST(ContactSheetText, GreekAndSubscriptsAreTheirOwnGlyphs) {
+  const TextRenderer& text = label_text();
+  const auto drawn = [&](const std::string& label) {
+    ImageRGB image(40, 30);
+    text.draw(image, 2, 2, label, 20, kWhite);
+    return image;
+  };
+  const ImageRGB theta = drawn("\xCE\xB8"), lambda = drawn("\xCE\xBB"), question = drawn("?");
+  const ImageRGB sub_h = drawn("\xE2\x82\x95"), h = drawn("h");
+  EXPECT_FALSE(ink(theta, kBlack).empty());
+  EXPECT_FALSE(theta == lambda);
+  EXPECT_FALSE(theta == question);
+  // A subscript sits lower and is smaller than the letter.
+  const Box small = ink(sub_h, kBlack), big = ink(h, kBlack);
+  EXPECT_GT(small.y0, big.y0);
+  EXPECT_LT(small.height(), big.height());
+  // Ink is anti-aliased: some pixels lie strictly between background and colour.
+  bool partial = false;
+  for (int y = 0; y < theta.height(); ++y)
+    for (int x = 0; x < theta.width(); ++x) partial |= theta.at(x, y)[0] > 0.0f && theta.at(x, y)[0] < 1.0f;
+  EXPECT_TRUE(partial);
+  // Invalid UTF-8 still draws (U+FFFD), and clipping at the edges is safe.
+  EXPECT_FALSE(ink(drawn("\xFF"), kBlack).empty());
+  ImageRGB tiny(5, 5);
+  EXPECT_NO_THROW(text.draw(tiny, -30, -10, "long text off the edge", 24, kWhite));
+  EXPECT_NO_THROW(text.draw(tiny, -2000000000, 2000000000, "far", 12, kWhite));
+}
+
+TEST(ContactSheetText, FitCutsWithAnEllipsisAndWrapKeepsEveryWord) {
+  const TextRenderer& text = label_text();
+  EXPECT_EQ(text.fit("short", 1000, 16), "short");
+  const std::string label = "a rather long label";
+  const std::string cut = text.fit(label, 60, 16);
+  ASSERT_FALSE(cut.empty());
+  EXPECT_EQ(cut.substr(cut.size() - 3), "\xE2\x80\xA6");
+  EXPECT_LE(text.measure(cut, 16).width, 60);
+  EXPECT_EQ(label.rfind(cut.substr(0, cut.size() - 3), 0), 0u) << cut;
+  EXPECT_EQ(text.fit(label, 1, 16), "");
+
+  const std::string title = "Fig. 9: translucent before opaque";
+  const int width = text.measure("Fig. 9: translucent", 16).width;
+  const std::vector<std::string> lines = text.wrap(title, width, 16);
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[0], "Fig. 9: translucent");
+  EXPECT_EQ(lines[1], "before opaque");
+  for (const std::string& line : lines) EXPECT_LE(text.measure(line, 16).width, width);
+  const std::vector<std::string> narrow = text.wrap("unbreakable word", 5, 16);
+  EXPECT_EQ(narrow, (std::vector<std::string>{"unbreakable", "word"}));
+  EXPECT_TRUE(text.wrap("", 100, 16).empty());
 }
 
 // ---- Contact sheets ----
@@ -154,71 +193,99 @@ std::vector<ImageRGB> coloured_tiles(int n, int width, int height) {
 }
 
 TEST(ContactSheetLayout, DimensionsAsDocumented) {
-  // 5 tiles of 64 x 48 in 3 columns with a title: label scale 1 (64 / 96 -> 1), title scale 2.
-  const ContactSheetLayout layout = contact_sheet_layout(5, 64, 48, 3, true);
+  // 5 tiles of 64 x 48 in 3 columns with a short title: label size 11 px (64 / 10 -> 11),
+  // title 13 px, padding 2, the title on one line.
+  const TextRenderer& text = label_text();
+  const ContactSheetLayout layout = contact_sheet_layout(5, 64, 48, 3, "Models");
+  const int label_band = 2 + text.line_height(11) + 2;
+  const int title_band = text.line_height(13) + 8;
   EXPECT_EQ(layout.columns, 3);
   EXPECT_EQ(layout.rows, 2);
-  EXPECT_EQ(layout.label_scale, 1);
-  EXPECT_EQ(layout.title_scale, 2);
-  EXPECT_EQ(layout.title_band_px, 14 + 8);
-  EXPECT_EQ(layout.label_band_px, 13);
+  EXPECT_EQ(layout.label_size_px, 11);
+  EXPECT_EQ(layout.title_size_px, 13);
+  EXPECT_EQ(layout.title_lines, std::vector<std::string>{"Models"});
+  EXPECT_EQ(layout.title_band_px, title_band);
+  EXPECT_EQ(layout.label_band_px, label_band);
   EXPECT_EQ(layout.width, 8 + 3 * 64 + 2 * 8 + 8);
-  EXPECT_EQ(layout.height, 8 + 22 + 2 * (48 + 13) + 8 + 8);
-  EXPECT_EQ(layout.tile_origin(0), Eigen::Vector2i(8, 30));
-  EXPECT_EQ(layout.tile_origin(4), Eigen::Vector2i(8 + 72, 30 + 48 + 13 + 8));
-  EXPECT_EQ(layout.label_top(4), 30 + 48 + 13 + 8 + 48 + 3);
+  EXPECT_EQ(layout.height, 8 + title_band + 2 * (48 + label_band) + 8 + 8);
+  EXPECT_EQ(layout.tile_origin(0), Eigen::Vector2i(8, 8 + title_band));
+  EXPECT_EQ(layout.tile_origin(4), Eigen::Vector2i(8 + 72, 8 + title_band + 48 + label_band + 8));
+  EXPECT_EQ(layout.label_top(4), 8 + title_band + 48 + label_band + 8 + 48 + 2);
 
-  // Large tiles scale the text; more columns than tiles are clamped; no title, no band.
-  const ContactSheetLayout big = contact_sheet_layout(2, 200, 100, 4, false);
+  // Large tiles get larger text; more columns than tiles are clamped; no title, no band.
+  const ContactSheetLayout big = contact_sheet_layout(2, 200, 100, 4, "");
   EXPECT_EQ(big.columns, 2);
   EXPECT_EQ(big.rows, 1);
-  EXPECT_EQ(big.label_scale, 2);
+  EXPECT_EQ(big.label_size_px, 20);
   EXPECT_EQ(big.title_band_px, 0);
   EXPECT_EQ(big.width, 16 + 400 + 8);
-  EXPECT_EQ(big.height, 16 + 100 + 26);
+  EXPECT_EQ(big.height, 16 + 100 + 2 * 5 + text.line_height(20));
 
-  EXPECT_THROW(contact_sheet_layout(0, 10, 10, 1, false), InvalidArgument);
-  EXPECT_THROW(contact_sheet_layout(3, 10, 10, 0, false), InvalidArgument);
-  EXPECT_THROW(contact_sheet_layout(3, 0, 10, 1, false), InvalidArgument);
-  EXPECT_THROW(contact_sheet_layout(1000, 1000, 1000, 1000, false), InvalidArgument);  // sheet too wide
+  EXPECT_THROW(contact_sheet_layout(0, 10, 10, 1, ""), InvalidArgument);
+  EXPECT_THROW(contact_sheet_layout(3, 10, 10, 0, ""), InvalidArgument);
+  EXPECT_THROW(contact_sheet_layout(3, 0, 10, 1, ""), InvalidArgument);
+  EXPECT_THROW(contact_sheet_layout(1000, 1000, 1000, 1000, ""), InvalidArgument);  // sheet too wide
+}
+
+TEST(ContactSheetLayout, ALongTitleWrapsAndIsNeverCut) {
+  // One narrow tile under fig. 9's title: the title takes as many lines as it needs.
+  const TextRenderer& text = label_text();
+  const std::string title = "Fig. 9: translucent before opaque";
+  const ContactSheetLayout layout = contact_sheet_layout(1, 96, 64, 1, title);
+  ASSERT_GE(layout.title_lines.size(), 2u);
+  std::string joined;
+  for (const std::string& line : layout.title_lines) {
+    EXPECT_LE(text.measure(line, layout.title_size_px).width, layout.width - 2 * layout.margin_px) << line;
+    joined += (joined.empty() ? "" : " ") + line;
+  }
+  EXPECT_EQ(joined, title);
+  EXPECT_EQ(layout.title_band_px, static_cast<int>(layout.title_lines.size()) * layout.title_line_px + 8);
+  // A word wider than the tiles widens the sheet instead of being cut.
+  const std::string word = "Photometrically-Indistinguishable";
+  const ContactSheetLayout wide = contact_sheet_layout(1, 16, 16, 1, word);
+  EXPECT_EQ(wide.title_lines, std::vector<std::string>{word});
+  EXPECT_EQ(wide.width, 16 + text.measure(word, wide.title_size_px).width);
 }
 
 TEST(ContactSheet, TilesAndLabelsWhereTheLayoutSays) {
   const std::vector<ImageRGB> tiles = coloured_tiles(5, 64, 48);
-  const std::vector<std::string> labels = {"Phong", "Blinn", "Cook-Torrance", "a label much too long to fit", ""};
-  const ImageRGB sheet = compose_contact_sheet(tiles, labels, "Shading models, D65", 3, kBlack, kWhite);
-  const ContactSheetLayout layout = contact_sheet_layout(5, 64, 48, 3, true);
+  const std::vector<std::string> labels = {"Phong", "t\xE2\x82\x95 = 0.2", "Cook-Torrance", "a label much too long to fit",
+                                           ""};
+  const std::string title = "Shading models, D65, \xCE\xB8 = 30\xC2\xB0";
+  const ImageRGB sheet = compose_contact_sheet(tiles, labels, title, 3, kBlack, kWhite);
+  const ContactSheetLayout layout = contact_sheet_layout(5, 64, 48, 3, title);
   ASSERT_EQ(sheet.width(), layout.width);
   ASSERT_EQ(sheet.height(), layout.height);
+  const int line = label_text().line_height(layout.label_size_px);
   for (int i = 0; i < 5; ++i) {
     const Eigen::Vector2i o = layout.tile_origin(i);
     // The tile is copied whole.
     const Box tile = find(sheet, tiles[static_cast<std::size_t>(i)].at(0, 0), o.x(), o.y(), o.x() + 64, o.y() + 48);
     EXPECT_EQ(tile.count, 64 * 48) << "tile " << i;
     // Its label lies in the band under it, centred, and nowhere else.
-    const Box label = find(sheet, kWhite, o.x(), o.y() + 48, o.x() + 64, o.y() + 48 + layout.label_band_px);
+    const Box label = ink(sheet, kBlack, o.x() - 4, o.y() + 48, o.x() + 68, o.y() + 48 + layout.label_band_px);
     if (labels[static_cast<std::size_t>(i)].empty()) {
       EXPECT_TRUE(label.empty()) << "tile " << i;
       continue;
     }
     ASSERT_FALSE(label.empty()) << "no label pixels under tile " << i;
     EXPECT_GE(label.y0, layout.label_top(i));
-    EXPECT_LE(label.y1, layout.label_top(i) + 6);
-    EXPECT_LE(label.width(), 64);
+    EXPECT_LT(label.y1, layout.label_top(i) + line);
+    EXPECT_GE(label.x0, o.x());
+    EXPECT_LT(label.x1, o.x() + 64);
     const int centre_twice = label.x0 + label.x1 - 2 * o.x();
     EXPECT_NEAR(centre_twice, 63, 6) << "label " << i << " is not centred";
   }
-  // The long label was cut to the tile width; the title is at the top left.
-  const Eigen::Vector2i o3 = layout.tile_origin(3);
-  const Box long_label = find(sheet, kWhite, o3.x(), o3.y() + 48, o3.x() + 64, o3.y() + 48 + 13);
-  EXPECT_LE(long_label.width(), 64);
-  const Box title = find(sheet, kWhite, 0, 0, sheet.width(), layout.margin_px + layout.title_band_px);
-  ASSERT_FALSE(title.empty());
-  EXPECT_EQ(title.x0, 8);
-  EXPECT_EQ(title.y0, 8);
-  EXPECT_EQ(title.height(), text_height(2));
+  // The title is at the top left, inside its band.
+  const Box title_ink = ink(sheet, kBlack, 0, 0, sheet.width(), layout.margin_px + layout.title_band_px);
+  ASSERT_FALSE(title_ink.empty());
+  EXPECT_GE(title_ink.x0, 8);
+  EXPECT_LE(title_ink.x0, 10);
+  EXPECT_GE(title_ink.y0, 8);
+  EXPECT_LT(title_ink.y1, 8 + layout.title_band_px - layout.gap_px);
   // The empty sixth cell is background.
-  EXPECT_EQ(find(sheet, kBlack, 8 + 2 * 72, 30 + 61 + 8, 8 + 2 * 72 + 64, 30 + 61 + 8 + 61).count, 64 * 61);
+  const Eigen::Vector2i o5(8 + 2 * 72, layout.tile_origin(3).y());
+  EXPECT_TRUE(ink(sheet, kBlack, o5.x(), o5.y(), o5.x() + 64, o5.y() + 48 + layout.label_band_px).empty());
 }
 
 TEST(ContactSheet, RejectsBadInput) {
@@ -257,13 +324,13 @@ TEST(ContactSheet, RendersToPng) {
   }
   const ImageRGB sheet = compose_contact_sheet(tiles, labels, "specshade contact sheet: 0123456789 !?@#$%&*()[]{}<>",
                                                3, Eigen::Array3f::Constant(0.02f), Eigen::Array3f::Constant(0.9f));
-  const std::vector<std::uint8_t> bytes = encode_srgb8(sheet);
+  const Image8 bytes = encode_srgb8(sheet);
   const std::string path =
       (std::filesystem::temp_directory_path() / ("specshade_contact_sheet_" + std::to_string(::getpid()) + ".png"))
           .string();
-  write_png_rgb8(path, sheet.width(), sheet.height(), bytes, {{{"Software", "specshade"}}, true});
-  const PngImageRGB8 back = read_png_rgb8(path);
-  EXPECT_EQ(back.rgb, bytes);
+  write_png_rgb8(path, bytes, {{{"Software", "specshade"}}, true});
+  const PngImage back = read_png_rgb8(path);
+  EXPECT_EQ(back.image, bytes);
   if (const char* keep = std::getenv("SPECSHADE_CONTACT_SHEET_PNG"))
     std::filesystem::copy_file(path, keep, std::filesystem::copy_options::overwrite_existing);
   std::filesystem::remove(path);

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <string>
@@ -107,6 +108,30 @@ TEST(CsvReader, SignedNumbers) {
   EXPECT_THROW(read_spectral_csv_text("wavelength_nm,a\n400,+-0.5\n", "signs.csv"), ParseError);
 }
 
+// The number rule of text_input.hpp, the same for CGATS (tests/cgats_reader_test.cpp): every
+// spelling of NaN and infinity, MSVC's included, is "not a finite number"; a value beyond
+// double is out of range; a subnormal is a number.
+TEST(CsvReader, NonFiniteAndOutOfRangeCells) {
+  const auto message_for = [](const std::string& cell) {
+    try {
+      read_spectral_csv_text("wavelength_nm,a\n400," + cell + "\n", "cells.csv");
+    } catch (const ParseError& e) {
+      EXPECT_EQ(e.line(), 2u) << cell;
+      return e.message();
+    }
+    ADD_FAILURE() << cell << ": read without error";
+    return std::string();
+  };
+  for (const std::string cell : {"nan", "-Infinity", "+INF", "1.#INF", "-1.#IND", "1.#QNAN", "nan(ind)"})
+    EXPECT_EQ(message_for(cell), "column 'a': '" + cell + "' is not a finite number");
+  for (const std::string cell : {"1e999", "-1e400", "1e-400"})
+    EXPECT_EQ(message_for(cell), "column 'a': expected a number, found '" + cell + "', beyond the range of double");
+  for (const std::string cell : {"+-inf", "1.#", "nan(", "0x1p3"})
+    EXPECT_EQ(message_for(cell), "column 'a': expected a number, found '" + cell + "'");
+  const SpectralTable subnormal = read_spectral_csv_text("wavelength_nm,a\n400,4.9e-324\n410,0\n", "cells.csv");
+  EXPECT_EQ(subnormal.distributions.values()(0, 0), std::numeric_limits<double>::denorm_min());
+}
+
 TEST(CsvReader, NonexistentFile) {
   const std::string path = (kData / "csv" / "no_such_file.csv").string();
   try {
@@ -116,6 +141,13 @@ TEST(CsvReader, NonexistentFile) {
     EXPECT_EQ(e.file(), path);
     EXPECT_EQ(e.line(), 0u);
     EXPECT_EQ(std::string(e.what()), path + ": cannot open file for reading");
+  }
+  // A directory is not a file to read (read_text_file of text_input.hpp).
+  try {
+    read_spectral_csv_file((kData / "csv").string());
+    FAIL() << "no exception for a directory";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.message(), "cannot open file for reading");
   }
 }
 

@@ -66,10 +66,10 @@ TEST(DisplayPaper, HalfShowsAsLevel16And8Bit132) {
   const Pixels pixels = {Eigen::Array3d(0.5, 0.5, 0.5)};
   const QuantisedImage q = display_paper(pixels, 1, 1, 32);
   ASSERT_EQ(q.levels.size(), 3u);
-  ASSERT_EQ(q.rgb8.size(), 3u);
+  ASSERT_EQ(q.image.bytes().size(), 3u);
   for (int c = 0; c < 3; ++c) {
     EXPECT_EQ(q.levels[c], 16) << "round(31 * 0.5) = round(15.5) = 16";
-    EXPECT_EQ(q.rgb8[c], 132) << "round(16 * 255 / 31) = round(131.6) = 132";
+    EXPECT_EQ(q.image.bytes()[c], 132) << "round(16 * 255 / 31) = round(131.6) = 132";
   }
   EXPECT_EQ(q.clipped_pixels, 0u);
 }
@@ -77,12 +77,12 @@ TEST(DisplayPaper, HalfShowsAsLevel16And8Bit132) {
 TEST(DisplayPaper, EndsAndChannelsAreIndependent) {
   const Pixels pixels = {Eigen::Array3d(1.0, 0.0, 0.25), Eigen::Array3d(0.0, 1.0, 0.75)};
   const QuantisedImage q = display_paper(pixels, 2, 1);
-  EXPECT_EQ(q.width, 2);
-  EXPECT_EQ(q.height, 1);
+  EXPECT_EQ(q.image.width(), 2);
+  EXPECT_EQ(q.image.height(), 1);
   const std::vector<std::uint16_t> levels = {31, 0, 8, 0, 31, 23};  // 31 * 0.25 = 7.75, 31 * 0.75 = 23.25
   const std::vector<std::uint8_t> rgb8 = {255, 0, 66, 0, 255, 189};  // 8 * 255/31 = 65.8, 23 * 255/31 = 189.2
   EXPECT_EQ(q.levels, levels);
-  EXPECT_EQ(q.rgb8, rgb8);
+  EXPECT_EQ(q.image.bytes(), rgb8);
   EXPECT_EQ(q.clipped_pixels, 0u);
 }
 
@@ -100,11 +100,11 @@ TEST(DisplayPaper, OutOfRangeAndNaNClipAndCount) {
   const QuantisedImage q = display_paper(pixels, 3, 2);
   EXPECT_EQ(q.clipped_pixels, 5u);
   EXPECT_EQ(q.levels[0], 0);
-  EXPECT_EQ(q.rgb8[0], 0);
+  EXPECT_EQ(q.image.bytes()[0], 0);
   EXPECT_EQ(q.levels[3], 31);
-  EXPECT_EQ(q.rgb8[3], 255);
+  EXPECT_EQ(q.image.bytes()[3], 255);
   EXPECT_EQ(q.levels[6], 0);
-  EXPECT_EQ(q.rgb8[6], 0);
+  EXPECT_EQ(q.image.bytes()[6], 0);
   EXPECT_EQ(q.levels[10], 31);
   EXPECT_EQ(q.levels[11], 0);
   EXPECT_EQ(q.levels[12], 16);
@@ -122,7 +122,7 @@ TEST(DisplayPaper, TwoLevelsIsOneBit) {
   const std::vector<std::uint16_t> levels = {0, 0, 1, 1, 1, 0};  // round(0.5) = 1
   const std::vector<std::uint8_t> rgb8 = {0, 0, 255, 255, 255, 0};
   EXPECT_EQ(q.levels, levels);
-  EXPECT_EQ(q.rgb8, rgb8);
+  EXPECT_EQ(q.image.bytes(), rgb8);
   EXPECT_EQ(q.clipped_pixels, 0u);
 }
 
@@ -133,8 +133,8 @@ TEST(DisplayPaper, LevelLimitsAndSizes) {
   const QuantisedImage q = display_paper(one, 1, 1, 65536);
   EXPECT_EQ(q.levels[0], 65535);
   EXPECT_EQ(q.levels[1], 32768);  // round(32767.5)
-  EXPECT_EQ(q.rgb8[0], 255);
-  EXPECT_EQ(q.rgb8[1], 128);  // 32768 * 255 / 65535 = 127.5019...
+  EXPECT_EQ(q.image.bytes()[0], 255);
+  EXPECT_EQ(q.image.bytes()[1], 128);  // 32768 * 255 / 65535 = 127.5019...
   EXPECT_THROW(display_paper(one, 2, 1), InvalidArgument);
   EXPECT_THROW(display_paper(one, 0, 1), InvalidArgument);
   EXPECT_THROW(display_paper(one, 1, -1), InvalidArgument);
@@ -188,7 +188,7 @@ TEST(DisplayColorimetric, WhiteEWithBradfordShowsWhite) {
   const Pixels pixels = {Eigen::Array3d(1.0, 1.0, 1.0)};
   const DisplayedImage d = display_colorimetric(pixels, 1, 1, "srgb", ChromaticAdaptation::Bradford, true);
   const std::vector<std::uint8_t> white = {255, 255, 255};
-  EXPECT_EQ(d.rgb8, white);
+  EXPECT_EQ(d.image.bytes(), white);
   EXPECT_EQ(d.out_of_gamut_pixels, 0u);
   EXPECT_EQ(d.max_gamut_excess, 0.0);
   ASSERT_EQ(d.display_linear.size(), 3u);
@@ -204,8 +204,8 @@ TEST(DisplayColorimetric, WhiteEWithoutAdaptationIsWarm) {
   const Pixels pixels = {Eigen::Array3d(0.5, 0.5, 0.5)};
   const DisplayedImage none = display_colorimetric(pixels, 1, 1, "srgb", ChromaticAdaptation::None);
   const DisplayedImage bradford = display_colorimetric(pixels, 1, 1, "srgb", ChromaticAdaptation::Bradford);
-  EXPECT_GT(none.rgb8[0], none.rgb8[2] + 10);
-  EXPECT_EQ(bradford.rgb8[0], bradford.rgb8[2]);
+  EXPECT_GT(none.image.bytes()[0], none.image.bytes()[2] + 10);
+  EXPECT_EQ(bradford.image.bytes()[0], bradford.image.bytes()[2]);
 }
 
 TEST(DisplayColorimetric, D65WhiteWithoutAdaptationShowsWhite) {
@@ -213,7 +213,7 @@ TEST(DisplayColorimetric, D65WhiteWithoutAdaptationShowsWhite) {
   const Pixels pixels = {CIE_RGB_of_XYZ(Eigen::Vector3d(0.95047, 1.0, 1.08883))};
   const DisplayedImage d = display_colorimetric(pixels, 1, 1, "srgb", ChromaticAdaptation::None);
   const std::vector<std::uint8_t> white = {255, 255, 255};
-  EXPECT_EQ(d.rgb8, white);
+  EXPECT_EQ(d.image.bytes(), white);
   // The tabulated D65 differs from the sRGB white (0.3127, 0.3290) in the 4th decimal, so it
   // may poke out of the RGB cube by a little, never by much.
   EXPECT_LT(d.max_gamut_excess, 1e-3);
@@ -224,7 +224,7 @@ TEST(DisplayColorimetric, EighteenPercentGrey) {
   EXPECT_EQ(expected, 118);  // 255 * 0.46135 = 117.6
   const Pixels pixels = {Eigen::Array3d(0.18, 0.18, 0.18)};
   const DisplayedImage d = display_colorimetric(pixels, 1, 1);
-  for (int c = 0; c < 3; ++c) EXPECT_LE(std::abs(int{d.rgb8[c]} - expected), 1) << "channel " << c;
+  for (int c = 0; c < 3; ++c) EXPECT_LE(std::abs(int{d.image.bytes()[c]} - expected), 1) << "channel " << c;
   EXPECT_EQ(d.out_of_gamut_pixels, 0u);
 }
 
@@ -275,7 +275,7 @@ TEST(DisplayColorimetric, OcioFloatMatchesDoubleReference) {
       iec_difference = std::max(iec_difference, std::abs(ocio - iec));
       curve_difference = std::max(curve_difference, std::abs(ocio_srgb_encode(l[c]) - iec));
       const int iec8 = static_cast<int>(std::lround(255.0 * std::clamp(iec, 0.0, 1.0)));
-      max_8bit_difference = std::max(max_8bit_difference, std::abs(int{d.rgb8[3 * p + c]} - iec8));
+      max_8bit_difference = std::max(max_8bit_difference, std::abs(int{d.image.bytes()[3 * p + c]} - iec8));
       EXPECT_NEAR(d.display_linear[3 * p + c], l[c], 1e-6);
     }
   }
@@ -308,8 +308,8 @@ TEST(DisplayColorimetric, SpectralLocusAt500nmIsOutOfGamut) {
   EXPECT_GT(d.max_gamut_excess, 0.1);
   const Eigen::Vector3d l = CIE_RGB_to_linear_sRGB_Bradford() * line.matrix();
   EXPECT_NEAR(d.max_gamut_excess, std::max({-l.minCoeff(), l.maxCoeff() - 1.0}), 1e-12);
-  EXPECT_EQ(d.rgb8[0], 0) << "negative red clips to 0";
-  for (int c = 6; c < 9; ++c) EXPECT_EQ(d.rgb8[c], 0) << "NaN shows black";
+  EXPECT_EQ(d.image.bytes()[0], 0) << "negative red clips to 0";
+  for (int c = 6; c < 9; ++c) EXPECT_EQ(d.image.bytes()[c], 0) << "NaN shows black";
 }
 
 }  // namespace

@@ -36,8 +36,8 @@ TEST(EnumNames, UnknownNameListsTheCanonicalNames) {
 
 // Every enum the program reads round-trips through its name.
 TEST(EnumNames, ProgramEnumsRoundTrip) {
-  for (auto v : {EvaluationPath::Spectral, EvaluationPath::RGBShortcut, EvaluationPath::Exact})
-    EXPECT_EQ(parse_evaluation_path(to_string(v)), v);
+  for (const RenderPath& v : {RenderPath{SpectralPath{}}, RenderPath{RGBPath{}}, RenderPath{ExactPath{}}})
+    EXPECT_EQ(parse_evaluation_path(to_string(v)).index(), v.index());
   for (auto v : {RGBLights::Actual, RGBLights::Main, RGBLights::White}) EXPECT_EQ(parse_rgb_lights(to_string(v)), v);
   for (auto v : {FresnelModel::NormalIncidence, FresnelModel::CookTorranceFromR, FresnelModel::ExactConductor,
                  FresnelModel::Schlick})

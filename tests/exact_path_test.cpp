@@ -1,4 +1,4 @@
-// The exact path (issue 5): per-scene integrals of the products of spectra and tabulated
+// The exact path: per-scene integrals of the products of spectra and tabulated
 // Fresnel integrals give the 1 nm spectral answer within the requested ΔE00 tolerance.
 #include <gtest/gtest.h>
 
@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <random>
+#include <variant>
 
 #include "analysis/colour_error.hpp"
 #include "analysis/error_statistics.hpp"
@@ -31,7 +32,7 @@ Scene paper_scene(const std::string& name, int width = 256, int height = 160) {
 // The brute-force reference: the spectral path on 1 nm over the scene's range.
 Render brute_force_1nm(Scene scene) {
   scene.wavelengths.interval_nm = 1.0;
-  return render(scene, {EvaluationPath::Spectral});
+  return render(scene, {SpectralPath{}});
 }
 
 ErrorStatistics delta_E00(const Render& reference, const Render& test) {
@@ -41,9 +42,7 @@ ErrorStatistics delta_E00(const Render& reference, const Render& test) {
 }
 
 Render exact(const Scene& scene, double tolerance = 1e-3) {
-  RenderOptions o{EvaluationPath::Exact};
-  o.delta_E00_tolerance = tolerance;
-  return render(scene, o);
+  return render(scene, {ExactPath{tolerance}});
 }
 
 // The three scenes of data/scenes/: conductor Fresnel under D65 and A (three lights), a
@@ -137,14 +136,14 @@ TEST(FresnelIntegralTable, InterpolationErrorAtRandomAngles) {
 TEST(ExactPath, SchlickOnTheRGBPathIsExactAndAutoTakesIt) {
   Scene scene = paper_scene("paper_metals_under_D65_and_A.json", 160, 100);
   for (auto& o : scene.objects) o.model.metal.fresnel = FresnelModel::Schlick;
-  const Render spectral = render(scene, {EvaluationPath::Spectral});
-  const Render rgb = render(scene, {EvaluationPath::RGBShortcut});
+  const Render spectral = render(scene, {SpectralPath{}});
+  const Render rgb = render(scene, {RGBPath{}});
   EXPECT_LT(delta_E00(spectral, rgb).max, 1e-4);
-  EXPECT_EQ(automatic_path(scene), EvaluationPath::RGBShortcut);
+  EXPECT_TRUE(std::holds_alternative<RGBPath>(automatic_path(scene)));
   for (auto& o : scene.objects) o.model.metal.fresnel = FresnelModel::ExactConductor;
-  EXPECT_EQ(automatic_path(scene), EvaluationPath::Exact);
-  EXPECT_EQ(automatic_path(paper_scene("paper_colours_under_A.json")), EvaluationPath::RGBShortcut);
-  EXPECT_EQ(automatic_path(paper_scene("paper_translucency_under_F11.json")), EvaluationPath::Exact);
+  EXPECT_TRUE(std::holds_alternative<ExactPath>(automatic_path(scene)));
+  EXPECT_TRUE(std::holds_alternative<RGBPath>(automatic_path(paper_scene("paper_colours_under_A.json"))));
+  EXPECT_TRUE(std::holds_alternative<ExactPath>(automatic_path(paper_scene("paper_translucency_under_F11.json"))));
 }
 
 // The other samplings of the spectral path: hero wavelengths are unbiased for the 1 nm sum
@@ -153,22 +152,17 @@ TEST(ExactPath, SchlickOnTheRGBPathIsExactAndAutoTakesIt) {
 TEST(SpectralSampling, HeroAndLinearBasisConvergeToOneNanometre) {
   Scene scene = paper_scene("paper_translucency_under_F11.json", 64, 40);
   const Render reference = brute_force_1nm(scene);
-  RenderOptions hero{EvaluationPath::Spectral};
-  hero.sampling = SpectralSampling::HeroWavelength;
   double previous = 1e300;
   for (int M : {1, 16, 256}) {
-    hero.hero_samples = M;
-    const double mean = delta_E00(reference, render(scene, hero)).mean;
+    const double mean = delta_E00(reference, render(scene, {SpectralPath{HeroSampling{M}}})).mean;
     EXPECT_LT(mean, previous) << M;
     previous = mean;
   }
   EXPECT_LT(previous, 5.0);  // ~1/sqrt(M): 33 at M = 1 (bench), so ~2 at M = 256
-  RenderOptions basis{EvaluationPath::Spectral};
-  basis.sampling = SpectralSampling::LinearBasis;
-  basis.basis_components = 400;  // reduced to the rank of the scene's products
-  EXPECT_LT(delta_E00(reference, render(scene, basis)).max, 1e-3);
+  SpectralPath basis{BasisSampling{400}};  // reduced to the rank of the scene's products
+  EXPECT_LT(delta_E00(reference, render(scene, {basis})).max, 1e-3);
   basis.keep_spectrum = true;
-  EXPECT_THROW(render(scene, basis), InvalidArgument);
+  EXPECT_THROW(render(scene, {basis}), InvalidArgument);
 }
 
 // A point rule as the spectral grid: the 1 nm brute-force rule given as nodes and weights
@@ -176,11 +170,16 @@ TEST(SpectralSampling, HeroAndLinearBasisConvergeToOneNanometre) {
 TEST(SpectralSampling, PointRuleGridEqualsUniformGrid) {
   Scene scene = paper_scene("paper_colours_under_A.json", 64, 40);
   const SpectralGrid uniform({380, 780, 1});
-  RenderOptions o{EvaluationPath::Spectral};
-  o.grid = std::make_shared<const SpectralGrid>(uniform.wavelengths_nm(), uniform.to_CIE_RGB(), "1 nm as a rule");
-  EXPECT_LT(delta_E00(brute_force_1nm(scene), render(scene, o)).max, 1e-6);
-  EXPECT_THROW(SpectralGrid({500, 400}, Eigen::Matrix<double, 3, 2>::Ones(), "decreasing"), InvalidArgument);
-  EXPECT_THROW(SpectralGrid({400, 500}, Eigen::Matrix<double, 3, 3>::Ones(), "wrong width"), InvalidArgument);
+  TristimulusWeights one_nm = uniform.weights();
+  one_nm.name = "1 nm as a rule";
+  const GridSampling rule{std::make_shared<const SpectralGrid>(one_nm)};
+  EXPECT_LT(delta_E00(brute_force_1nm(scene), render(scene, {SpectralPath{rule}})).max, 1e-6);
+  EXPECT_THROW(SpectralGrid(TristimulusWeights{.name = "decreasing", .wavelengths_nm = {500, 400},
+                                               .matrix = Eigen::Matrix<double, 3, 2>::Ones()}),
+               InvalidArgument);
+  EXPECT_THROW(SpectralGrid(TristimulusWeights{.name = "wrong width", .wavelengths_nm = {400, 500},
+                                               .matrix = Eigen::Matrix<double, 3, 3>::Ones()}),
+               InvalidArgument);
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
+
 #include "reference_tables.hpp"
 
 #include <algorithm>
@@ -204,6 +206,41 @@ TEST(FresnelModels, EachModelEvaluatesItsFormula) {
   EXPECT_NEAR(fresnel(FresnelModel::ExactConductor, c, n, k), 0.910906492230, 1e-9);  // reference row at 60°
 }
 
+// The switch on (R0, n, k): R0 is read as given by the R0 models, n + ik by the conductor only.
+TEST(FresnelModels, SwitchReadsR0OrTheIndex) {
+  const double n = 0.27, k = 3.41, c = cos_deg(60.0), R0 = 0.5;  // R0 deliberately not that of n + ik
+  EXPECT_EQ(fresnel(FresnelModel::NormalIncidence, c, R0, n, k), R0);
+  EXPECT_EQ(fresnel(FresnelModel::Schlick, c, R0, n, k), fresnel_schlick(c, R0));
+  EXPECT_EQ(fresnel(FresnelModel::CookTorranceFromR, c, R0, n, k),
+            fresnel_dielectric_cook_torrance(c, index_from_normal_reflectance(R0)));
+  EXPECT_EQ(fresnel(FresnelModel::ExactConductor, c, R0, n, k), fresnel_conductor(c, n, k));
+  EXPECT_EQ(fresnel(FresnelModel::ExactConductor, c, 0.9, n, k), fresnel(FresnelModel::ExactConductor, c, R0, n, k));
+  EXPECT_TRUE(reads_complex_index(FresnelModel::ExactConductor));
+  for (const FresnelModel model : {FresnelModel::NormalIncidence, FresnelModel::CookTorranceFromR, FresnelModel::Schlick})
+    EXPECT_FALSE(reads_complex_index(model)) << to_string(model);
+}
+
+// Over a spectrum the models are the scalar switch sample by sample (pbrt-v4's FrComplex over
+// a SampledSpectrum); the R0 models need no n, k.
+TEST(FresnelModels, OverWavelengthsIsTheSwitchPerSample) {
+  const Eigen::VectorXd n{{0.27, 1.1, 0.05, 2.5}}, k{{3.41, 2.0, 4.0, 0.0}};
+  Eigen::VectorXd R0(n.size());
+  for (Eigen::Index i = 0; i < n.size(); ++i) R0(i) = normal_incidence_reflectance(n(i), k(i));
+  for (const double c : {0.0, 0.2, cos_deg(60.0), 1.0}) {
+    for (const FresnelModel model : kModels) {
+      const Eigen::VectorXd F = fresnel(model, c, R0, n, k);
+      ASSERT_EQ(F.size(), n.size());
+      for (Eigen::Index i = 0; i < n.size(); ++i)
+        EXPECT_EQ(F(i), fresnel(model, c, n(i), k(i))) << to_string(model) << " c=" << c << " i=" << i;
+    }
+  }
+  const Eigen::VectorXd none;
+  EXPECT_EQ(fresnel(FresnelModel::Schlick, 0.5, R0, none, none), fresnel(FresnelModel::Schlick, 0.5, R0, n, k));
+  EXPECT_EQ(fresnel(FresnelModel::NormalIncidence, 0.5, R0, none, none), R0);
+  EXPECT_THROW(fresnel(FresnelModel::ExactConductor, 0.5, R0, none, none), InvalidArgument);
+  EXPECT_THROW(fresnel(FresnelModel::ExactConductor, 0.5, R0, n, Eigen::VectorXd(k.head(3))), InvalidArgument);
+}
+
 TEST(FresnelCookTorrance, Eq19WrittenOut) {
   // c = 0.5, n = 1.5: g² = 2.25 + 0.25 − 1 = 1.5.
   const double c = 0.5, g = std::sqrt(1.5);
@@ -275,6 +312,28 @@ TEST(FresnelSchlick, FormulaLimitsAndMonotonic) {
     EXPECT_GE(F, previous);
     previous = F;
   }
+}
+
+// Schlick on colours is the spectral Schlick term integrated: linear in R, so for weights w(λ)
+// (here arbitrary r̄ḡb̄ · I values on four wavelengths) ∫ w F_schlick(R) = C_0 + (C_s − C_0)(1 − c)⁵.
+TEST(FresnelSchlick, OnColoursIsTheIntegralOfTheSpectralTerm) {
+  EXPECT_EQ(schlick_weight(1.0), 0.0);
+  EXPECT_EQ(schlick_weight(0.0), 1.0);
+  EXPECT_NEAR(schlick_weight(0.5), 0.03125, 1e-17);
+  EXPECT_EQ(schlick_weight(kNaN), 1.0);
+  EXPECT_EQ(schlick_weight(1.0 + 1e-15), 0.0);
+  Eigen::Matrix<double, 3, 4> weights;
+  weights << 0.1, 0.4, 0.3, 0.0, 0.0, 0.2, 0.6, 0.1, 0.5, 0.1, 0.0, 0.0;
+  const Eigen::Vector4d R{0.95, 0.6, 0.3, 0.2};
+  const Eigen::Vector3d object = weights * R, light = weights * Eigen::Vector4d::Ones();
+  for (const double c : {0.0, 0.3, 0.7, 1.0}) {
+    Eigen::Vector4d F;
+    for (int i = 0; i < 4; ++i) F(i) = fresnel_schlick(c, R(i));
+    EXPECT_TRUE(fresnel_schlick_colour(c, object, light).isApprox(weights * F, 1e-14)) << c;
+  }
+  const Eigen::Array3d C0{0.2, 0.3, 0.4}, Cs{1.0, 1.0, 1.0};
+  EXPECT_TRUE((fresnel_schlick_colour(1.0, C0, Cs) == C0).all());
+  EXPECT_TRUE((fresnel_schlick_colour(0.0, C0, Cs) == Cs).all());
 }
 
 TEST(FresnelLimits, CosinesOutsideTheUnitIntervalAreClamped) {

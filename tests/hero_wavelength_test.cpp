@@ -87,7 +87,7 @@ TEST(HeroWavelength, RuleEqualsTheEstimatorForTheSameDraws) {
   for (HeroPdf kind : {HeroPdf::Uniform, HeroPdf::Visible}) {
     const HeroWavelengthSampler sampler(xyz(), kY, 380, 780, kind);
     for (std::size_t M : {1u, 4u, 16u}) {
-      const WavelengthRule rule = hero_wavelength_rule(sampler, 99, M);
+      const TristimulusWeights rule = hero_wavelength_rule(sampler, 99, M);
       ASSERT_EQ(rule.wavelengths_nm.size(), 4 * M);
       EXPECT_TRUE(std::is_sorted(rule.wavelengths_nm.begin(), rule.wavelengths_nm.end()));
       std::vector<double> values;
@@ -99,7 +99,7 @@ TEST(HeroWavelength, RuleEqualsTheEstimatorForTheSameDraws) {
   }
   // The 4 wavelengths of one uniform sample are rotated by a quarter of the range.
   const HeroWavelengthSampler uniform(xyz(), kY, 380, 780, HeroPdf::Uniform);
-  const WavelengthRule one = hero_wavelength_rule(uniform, 5, 1);
+  const TristimulusWeights one = hero_wavelength_rule(uniform, 5, 1);
   for (std::size_t i = 1; i < 4; ++i) EXPECT_NEAR(one.wavelengths_nm[i] - one.wavelengths_nm[i - 1], 100.0, 1e-9);
 }
 

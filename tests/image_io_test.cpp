@@ -359,20 +359,24 @@ TEST(ImageIoPng, RoundTripBytesTextAndSrgbChunk) {
   PngWriteOptions options;
   options.text = {{"Software", "specshade"}, {"Comment", "λ in nm"}};  // ASCII -> tEXt, UTF-8 -> iTXt
   options.srgb_chunk = true;
-  write_png_rgb8(path, width, height, rgb, options);
-  const PngImageRGB8 back = read_png_rgb8(path);
-  EXPECT_EQ(back.width, width);
-  EXPECT_EQ(back.height, height);
-  EXPECT_EQ(back.rgb, rgb);
+  write_png_rgb8(path, Image8(width, height, rgb), options);
+  const PngImage back = read_png_rgb8(path);
+  EXPECT_EQ(back.image.width(), width);
+  EXPECT_EQ(back.image.height(), height);
+  EXPECT_EQ(back.image.bytes(), rgb);
   EXPECT_EQ(back.text, options.text);
   EXPECT_TRUE(back.has_srgb_chunk);
   const std::string bytes = read_bytes(path);
   EXPECT_NE(bytes.find("sRGB"), std::string::npos);
   EXPECT_NE(bytes.find(std::string("tEXtSoftware\0specshade", 22)), std::string::npos);
+  EXPECT_NE(bytes.find("iTXtComment"), std::string::npos);
+  // sRGB's companions (PNG sec. 11.3.3.5): gAMA 45455 = 1/2.2 and the cHRM of Rec. 709 / D65.
+  EXPECT_NE(bytes.find(std::string("gAMA\x00\x00\xB1\x8F", 8)), std::string::npos);
+  EXPECT_NE(bytes.find(std::string("cHRM\x00\x00\x7A\x26", 8)), std::string::npos);  // white x 31270
 
-  write_png_rgb8(path, width, height, rgb);  // overwrite, no options
-  const PngImageRGB8 plain = read_png_rgb8(path);
-  EXPECT_EQ(plain.rgb, rgb);
+  write_png_rgb8(path, Image8(width, height, rgb));  // overwrite, no options
+  const PngImage plain = read_png_rgb8(path);
+  EXPECT_EQ(plain.image.bytes(), rgb);
   EXPECT_FALSE(plain.has_srgb_chunk);
   EXPECT_TRUE(plain.text.empty());
   EXPECT_EQ(dir.entries(), (std::set<std::string>{"image.png"}));
@@ -381,18 +385,18 @@ TEST(ImageIoPng, RoundTripBytesTextAndSrgbChunk) {
 TEST(ImageIoPng, RejectsBadArgumentsBeforeTouchingTheFile) {
   TempDir dir;
   const std::string path = dir.file("bad.png");
-  EXPECT_THROW(write_png_rgb8(path, 2, 2, std::vector<std::uint8_t>(11)), InvalidArgument);
-  EXPECT_THROW(write_png_rgb8(path, 0, 2, {}), InvalidArgument);
-  EXPECT_THROW(write_png_rgb8(path, 16385, 1, std::vector<std::uint8_t>(3 * 16385)), InvalidArgument);
+  EXPECT_THROW(write_png_rgb8(path, Image8(2, 2, std::vector<std::uint8_t>(11))), InvalidArgument);
+  EXPECT_THROW(write_png_rgb8(path, Image8(0, 2, {})), InvalidArgument);
+  EXPECT_THROW(write_png_rgb8(path, Image8(16385, 1, std::vector<std::uint8_t>(3 * 16385))), InvalidArgument);
   for (const std::string& key : {std::string(), std::string(" lead"), std::string("trail "),
                                 std::string("two  spaces"), std::string("tab\there"), std::string(80, 'k')}) {
     PngWriteOptions options;
     options.text = {{key, "value"}};
-    EXPECT_THROW(write_png_rgb8(path, 1, 1, {1, 2, 3}, options), InvalidArgument) << key;
+    EXPECT_THROW(write_png_rgb8(path, Image8(1, 1, {1, 2, 3}), options), InvalidArgument) << key;
   }
   PngWriteOptions nul;
   nul.text = {{"Comment", std::string("a\0b", 3)}};
-  EXPECT_THROW(write_png_rgb8(path, 1, 1, {1, 2, 3}, nul), InvalidArgument);
+  EXPECT_THROW(write_png_rgb8(path, Image8(1, 1, {1, 2, 3}), nul), InvalidArgument);
   EXPECT_TRUE(dir.entries().empty());
 }
 
@@ -402,12 +406,12 @@ TEST(ImageIoPng, ReadErrorsNameThePath) {
   const std::string text = dir.file("text.png");
   std::ofstream(text) << "not a png at all\n";
   expect_error_naming([&] { read_png_rgb8(text); }, text, "not a PNG");
-  // A PNG cut in half: libpng's error comes back through setjmp as an Error, nothing leaks.
+  // A PNG cut in half: the library's error comes back as an Error naming the file.
   const std::string good = dir.file("good.png");
   std::vector<std::uint8_t> rgb(3 * 64 * 64);
   std::mt19937 rng(6);
   for (auto& b : rgb) b = static_cast<std::uint8_t>(rng() & 0xFF);
-  write_png_rgb8(good, 64, 64, rgb);
+  write_png_rgb8(good, Image8(64, 64, rgb));
   const std::string bytes = read_bytes(good);
   const std::string cut = dir.file("cut.png");
   std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
@@ -424,7 +428,7 @@ TEST(ImageIoPng, EncodeSrgb8) {
   image.at(0, 0) = Eigen::Array3f(0.0f, 1.0f, 0.5f);
   image.at(1, 0) = Eigen::Array3f(-1.0f, 2.0f, NAN);
   image.at(2, 0) = Eigen::Array3f(0.0031308f, 0.18f, INFINITY);
-  const std::vector<std::uint8_t> bytes = encode_srgb8(image);
+  const std::vector<std::uint8_t> bytes = encode_srgb8(image).bytes();
   ASSERT_EQ(bytes.size(), 18u);
   EXPECT_EQ(bytes[0], 0);
   EXPECT_EQ(bytes[1], 255);
@@ -435,6 +439,24 @@ TEST(ImageIoPng, EncodeSrgb8) {
   EXPECT_EQ(bytes[6], 10);   // 12.92 * 0.0031308 = 0.04045 -> 10.3
   EXPECT_EQ(bytes[7], 118);  // 18 % grey -> 0.4614 -> 117.7
   EXPECT_EQ(bytes[8], 255);
+}
+
+TEST(ImageIoPng, QuantiseTo8Bits) {
+  EXPECT_EQ(quantise_8bit(0.0), 0);
+  EXPECT_EQ(quantise_8bit(1.0), 255);
+  EXPECT_EQ(quantise_8bit(-0.5), 0);
+  EXPECT_EQ(quantise_8bit(7.0), 255);
+  EXPECT_EQ(quantise_8bit(NAN), 0);
+  EXPECT_EQ(quantise_8bit(0.25), 64);           // 63.75
+  EXPECT_EQ(quantise_8bit(127.5 / 255.0), 128);  // a half rounds away from zero
+  EXPECT_EQ(quantise_8bit(126.5 / 255.0), 127);
+  // Bytes survive the round trip through display values.
+  std::vector<std::uint8_t> all(3 * 86);
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<std::uint8_t>(i);
+  const Image8 image(86, 1, all);
+  EXPECT_EQ(quantise_8bit(display_values(image)), image);
+  EXPECT_THROW(Image8(2, 2, std::vector<std::uint8_t>(11)), InvalidArgument);
+  EXPECT_THROW(Image8(0, 1), InvalidArgument);
 }
 
 // ---- Atomic writes ----
@@ -448,12 +470,12 @@ TEST(ImageIoAtomic, MissingDirectoryThrowsNamingThePath) {
                       exr, "does not exist");
   expect_error_naming([&] { write_spectral_exr(spectral, SpectralImage(2, 2, {550})); }, spectral,
                       "does not exist");
-  expect_error_naming([&] { write_png_rgb8(png, 1, 1, {1, 2, 3}); }, png, "does not exist");
+  expect_error_naming([&] { write_png_rgb8(png, Image8(1, 1, {1, 2, 3})); }, png, "does not exist");
   expect_error_naming([&] { write_file_atomically(dir.file("no/x.txt"), "x"); }, dir.file("no/x.txt"),
                       "does not exist");
   // A directory in the way of the target.
   fs::create_directory(dir.file("taken.png"));
-  expect_error_naming([&] { write_png_rgb8(dir.file("taken.png"), 1, 1, {1, 2, 3}); }, dir.file("taken.png"),
+  expect_error_naming([&] { write_png_rgb8(dir.file("taken.png"), Image8(1, 1, {1, 2, 3})); }, dir.file("taken.png"),
                       "directory");
   EXPECT_EQ(dir.entries(), (std::set<std::string>{"taken.png"}));  // nothing created, no temporaries
 }
@@ -463,7 +485,7 @@ TEST(ImageIoAtomic, FailedWriteLeavesTheEarlierFileByteIdentical) {
   const std::string png = dir.file("out.png");
   const std::string exr = dir.file("out.exr");
   const std::string spectral = dir.file("spectral.exr");
-  write_png_rgb8(png, 1, 1, {10, 20, 30}, {{{"Software", "specshade"}}, false});
+  write_png_rgb8(png, Image8(1, 1, {10, 20, 30}), {{{"Software", "specshade"}}, false});
   write_exr_rgb(exr, ImageRGB(2, 2, Eigen::Array3f(0.5f, 0.25f, 1.0f)), ExrPixelType::Half, Chromaticities::rec709());
   write_spectral_exr(spectral, SpectralImage(2, 2, {500, 600}));
   const std::string png_before = read_bytes(png), exr_before = read_bytes(exr), spectral_before = read_bytes(spectral);
@@ -479,7 +501,7 @@ TEST(ImageIoAtomic, FailedWriteLeavesTheEarlierFileByteIdentical) {
   for (std::size_t i = 0; i < 3 * big_spectral.pixel_count(); ++i) big_spectral.data()[i] = big.data()[i];
   {
     const FileSizeLimit limit(8192);
-    expect_error_naming([&] { write_png_rgb8(png, 200, 200, noise); }, png, "write failed");
+    expect_error_naming([&] { write_png_rgb8(png, Image8(200, 200, noise)); }, png, "write failed");
     expect_error_naming([&] { write_exr_rgb(exr, big, ExrPixelType::Float, Chromaticities::rec709()); }, exr);
     expect_error_naming([&] { write_spectral_exr(spectral, big_spectral); }, spectral);
   }
@@ -488,8 +510,8 @@ TEST(ImageIoAtomic, FailedWriteLeavesTheEarlierFileByteIdentical) {
   EXPECT_EQ(read_bytes(spectral), spectral_before);
   EXPECT_EQ(dir.entries(), (std::set<std::string>{"out.exr", "out.png", "spectral.exr"}));  // no temporaries
   // And without the limit the same writes succeed and replace the files.
-  write_png_rgb8(png, 200, 200, noise);
-  EXPECT_EQ(read_png_rgb8(png).rgb, noise);
+  write_png_rgb8(png, Image8(200, 200, noise));
+  EXPECT_EQ(read_png_rgb8(png).image.bytes(), noise);
   write_exr_rgb(exr, big, ExrPixelType::Float, Chromaticities::rec709());
   EXPECT_EQ(read_exr_rgb(exr).image, big);
   EXPECT_EQ(dir.entries(), (std::set<std::string>{"out.exr", "out.png", "spectral.exr"}));

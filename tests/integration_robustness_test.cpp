@@ -11,11 +11,11 @@
 #include <random>
 #include <vector>
 
-#include "shading/scene/spectral_grid.hpp"
 #include "spectral/cmfs.hpp"
 #include "spectral/illuminants.hpp"
 #include "spectral/interpolation.hpp"
 #include "spectral/spectral_distribution.hpp"
+#include "spectral/spectral_grid.hpp"
 #include "spectral/tristimulus.hpp"
 
 namespace specshade {

@@ -2,6 +2,7 @@
 // reproducing brute force exactly, the product operator, and errors falling with m.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <vector>
 
@@ -33,14 +34,14 @@ TEST(LinearBasis, FullBasisReproducesBruteForce) {
   ASSERT_EQ(component_count(basis), 81u);
   const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(81, 81);
   EXPECT_LE((basis.vectors.transpose() * basis.vectors - I).cwiseAbs().maxCoeff(), 1e-12);
-  const WavelengthRule brute = brute_force_rule(xyz(), kY, 380, 780, 5);
+  const TristimulusWeights brute = brute_force_rule(xyz(), kY, 380, 780, 5);
   const Eigen::Matrix3Xd T = tristimulus_matrix(basis, xyz(), kY);
   const Eigen::VectorXd light = on(illuminant("F11"), shape);
   const Eigen::VectorXd ell = project(basis, light);
   double worst = 0.0;
   for (std::size_t p = 0; p < colorchecker().channel_count(); ++p) {
     const Eigen::VectorXd r = on(colorchecker().channel(p), shape);
-    const Eigen::Vector3d expected = brute.weights * r.cwiseProduct(light);
+    const Eigen::Vector3d expected = brute.matrix * r.cwiseProduct(light);
     const Eigen::Vector3d peercy = T * (product_matrix(basis, r) * ell);
     worst = std::max(worst, (peercy - expected).cwiseAbs().maxCoeff() / expected.cwiseAbs().maxCoeff());
   }
@@ -75,7 +76,7 @@ TEST(LinearBasis, ErrorsFallWithTheNumberOfComponents) {
   }
   EXPECT_LT(previous, 1e-12);
   // The ColorChecker (not trained on) under D65: XYZ error of T (R ℓ) against brute force.
-  const WavelengthRule brute = brute_force_rule(xyz(), kY, 380, 780, 1);
+  const TristimulusWeights brute = brute_force_rule(xyz(), kY, 380, 780, 1);
   const Eigen::VectorXd light = on(illuminant("D65"), shape) / 100.0;
   Eigen::MatrixXd with_light(401, 15);
   with_light.leftCols(14) = light.asDiagonal() * training;
@@ -88,7 +89,7 @@ TEST(LinearBasis, ErrorsFallWithTheNumberOfComponents) {
     double sum = 0.0;
     for (std::size_t p = 0; p < colorchecker().channel_count(); ++p) {
       const Eigen::VectorXd r = on(colorchecker().channel(p), shape);
-      sum += (T * (product_matrix(basis, r) * ell) - brute.weights * r.cwiseProduct(light)).norm();
+      sum += (T * (product_matrix(basis, r) * ell) - brute.matrix * r.cwiseProduct(light)).norm();
     }
     errors.push_back(sum / static_cast<double>(colorchecker().channel_count()));
   }
@@ -96,6 +97,26 @@ TEST(LinearBasis, ErrorsFallWithTheNumberOfComponents) {
               "m = 3, 6, 9, 12: %.2e %.2e %.2e %.2e\n",
               errors[0], errors[1], errors[2], errors[3]);
   for (std::size_t i = 1; i < errors.size(); ++i) EXPECT_LT(errors[i], errors[i - 1]) << i;
+}
+
+TEST(LinearBasis, LeftSingularVectorsOfAKnownMatrix) {
+  // A = U diag(3, 2) Vᵀ with U the first two columns of a 3 x 3 rotation about z by 30° and
+  // V = I: singular values 3 and 2 exactly, left singular vectors ±U.
+  const double c = std::sqrt(3.0) / 2.0, s = 0.5;
+  Eigen::MatrixXd U(3, 2);
+  U << c, -s, s, c, 0.0, 0.0;
+  const Eigen::MatrixXd A = U * Eigen::Vector2d(3.0, 2.0).asDiagonal();
+  const LeftSingularVectors thin = left_singular_vectors(A, false);
+  ASSERT_EQ(thin.vectors.rows(), 3);
+  ASSERT_EQ(thin.vectors.cols(), 2);
+  EXPECT_NEAR(thin.singular_values(0), 3.0, 1e-14);
+  EXPECT_NEAR(thin.singular_values(1), 2.0, 1e-14);
+  for (Eigen::Index j = 0; j < 2; ++j) EXPECT_NEAR(std::abs(thin.vectors.col(j).dot(U.col(j))), 1.0, 1e-14) << j;
+  // The full U completes the basis with the third axis.
+  const LeftSingularVectors full = left_singular_vectors(A, true);
+  ASSERT_EQ(full.vectors.cols(), 3);
+  EXPECT_NEAR(std::abs(full.vectors(2, 2)), 1.0, 1e-14);
+  EXPECT_LE((full.vectors.transpose() * full.vectors - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), 1e-14);
 }
 
 TEST(LinearBasis, RejectsBadArguments) {

@@ -1,6 +1,6 @@
-// The microfacet terms of the metal model: eq. (13) Beckmann and its two-lobe mix, the
-// eq. (14) constraint, eq. (18) geometric attenuation — hand computations, the normalisation
-// of D, and the degenerate limits.
+// The microfacet terms of the metal model: the eq. (17) Beckmann lobe and the eq. (13)
+// two-lobe mix, the eq. (14) constraint, eq. (18) geometric attenuation and G/(N·V) — hand
+// computations, the normalisation of D, and the degenerate limits.
 #include "shading/models/microfacet.hpp"
 
 #include <gtest/gtest.h>
@@ -22,7 +22,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double deg(double degrees) { return degrees * kPi / 180.0; }
 
-// eq. (13) written out with tan²α = (1 − cos²α)/cos²α.
+// eq. (17) written out with tan²α = (1 − cos²α)/cos²α.
 double beckmann_by_hand(double m, double c) {
   const double tan2 = (1.0 - c * c) / (c * c);
   return std::exp(-tan2 / (m * m)) / (m * m * c * c * c * c);
@@ -232,6 +232,51 @@ TEST(MicrofacetAttenuation, HalfViewGoingToZero) {
   EXPECT_DOUBLE_EQ(geometric_attenuation(g), 0.0);  // 0/0 taken as the lit limit, 0
   g.cos_view = 0.2, g.cos_alpha = 0.0;
   EXPECT_DOUBLE_EQ(geometric_attenuation(g), 0.0);
+}
+
+// G/(N·V), the factor of eq. (10), and G of eq. (18) are one function: G = (N·V) · G/(N·V),
+// with one set of degenerate cases.
+TEST(MicrofacetAttenuation, OverCosViewAndGAgree) {
+  // Light at 80°, view along N (N·V = 1): G/(N·V) = G = 2 cos 80°.
+  const auto shadowed = ShadingGeometry::from_directions(kNormal, in_plane(80, 1), in_plane(0, 1));
+  EXPECT_NEAR(attenuation_over_cos_view(shadowed), 2.0 * std::cos(deg(80.0)), 1e-15);
+  // Light and view at 70° and 85°: G/(N·V) = 2 cos 7.5°/cos 77.5° (masking divided by N·V).
+  const auto masked = ShadingGeometry::from_directions(kNormal, in_plane(70, 1), in_plane(85, -1));
+  EXPECT_NEAR(attenuation_over_cos_view(masked), 2.0 * std::cos(deg(7.5)) / std::cos(deg(77.5)), 1e-13);
+  // Grazing view, N·V = 0: G = 0, and G/(N·V) its limit 2(N·H)/(V·H), finite.
+  const auto grazing = ShadingGeometry::from_directions(kNormal, in_plane(30, 1), {-1.0, 0.0, 0.0});
+  ASSERT_EQ(grazing.cos_view, 0.0);
+  EXPECT_EQ(geometric_attenuation(grazing), 0.0);
+  EXPECT_NEAR(attenuation_over_cos_view(grazing), 2.0 * grazing.cos_alpha / grazing.cos_half_view, 1e-15);
+  // Hand-built V·H = 0: the ratios are +∞, G = 1 and G/(N·V) = 1/(N·V); with N·V = 0 also, 0.
+  ShadingGeometry g;
+  g.lit = g.has_half_vector = true;
+  g.cos_alpha = 0.5, g.cos_view = 0.25, g.cos_theta = 0.3, g.cos_half_view = 0.0;
+  EXPECT_EQ(attenuation_over_cos_view(g), 4.0);
+  EXPECT_EQ(geometric_attenuation(g), 1.0);
+  g.cos_view = 0.0;
+  EXPECT_EQ(attenuation_over_cos_view(g), 0.0);
+  EXPECT_EQ(geometric_attenuation(g), 0.0);
+  // N·H = 0 (H at the horizon), even with V·H denormal: 0, not NaN.
+  g.cos_view = 0.25, g.cos_alpha = 0.0, g.cos_half_view = 5e-324;
+  EXPECT_EQ(attenuation_over_cos_view(g), 0.0);
+  // Not lit, no half vector: 0.
+  EXPECT_EQ(attenuation_over_cos_view(ShadingGeometry{}), 0.0);
+  EXPECT_EQ(attenuation_over_cos_view(ShadingGeometry::from_directions(kNormal, {1.0, 0.0, 0.5}, {-1.0, 0.0, -0.5})), 0.0);
+  // Random directions: G = min(1, (N·V) G/(N·V)) by definition, and G/(N·V) = G/(N·V) by hand
+  // wherever N·V is not small.
+  std::mt19937_64 random(20240612);
+  std::normal_distribution<double> normal;
+  for (int i = 0; i < 20000; ++i) {
+    const Eigen::Vector3d L(normal(random), normal(random), normal(random));
+    const Eigen::Vector3d V(normal(random), normal(random), normal(random));
+    const auto geometry = ShadingGeometry::from_directions(kNormal, L, V);
+    const double over = attenuation_over_cos_view(geometry);
+    ASSERT_TRUE(std::isfinite(over));
+    ASSERT_GE(over, 0.0);
+    if (geometry.lit && geometry.has_half_vector && geometry.cos_view > 1e-3)
+      EXPECT_NEAR(over, std::max(0.0, attenuation_by_hand(kNormal, L, V)) / geometry.cos_view, 1e-12 * std::max(1.0, over));
+  }
 }
 
 TEST(MicrofacetAttenuation, DegenerateGeometries) {

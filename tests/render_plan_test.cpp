@@ -1,4 +1,4 @@
-// The render plan: what a scene needs (issue 5, "skip what the scene does not need").
+// The render plan: what a scene needs, so that what it does not need is skipped.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -34,10 +34,10 @@ TEST(RenderPlan, SkipsLightsOfWeightZeroAndBehindEveryVisiblePoint) {
   // Skipping changes nothing: the lights contribute exactly 0.
   Scene without = scene;
   without.lights.resize(1);
-  const Render a = render(scene, {EvaluationPath::Spectral}), b = render(without, {EvaluationPath::Spectral});
+  const Render a = render(scene, {SpectralPath{}}), b = render(without, {SpectralPath{}});
   for (int y = 0; y < scene.height; ++y)
     for (int x = 0; x < scene.width; ++x) EXPECT_TRUE((a.cie_rgb.at(x, y) == b.cie_rgb.at(x, y)).all());
-  const std::string text = explain_plan(scene, plan, EvaluationPath::Exact);
+  const std::string text = explain_plan(scene, plan, ExactPath{});
   EXPECT_NE(text.find("skipped light 1: behind every visible point"), std::string::npos) << text;
   EXPECT_NE(text.find("skipped light 2: weight a_e = 0"), std::string::npos) << text;
 }
@@ -85,7 +85,7 @@ TEST(RenderPlan, SameOnAnyNumberOfThreads) {
         EXPECT_EQ(many.objects[i].active_lights, one.objects[i].active_lights) << name << " object " << i;
         EXPECT_EQ(many.objects[i].filter_masks, one.objects[i].filter_masks) << name << " object " << i;
       }
-      EXPECT_EQ(explain_plan(scene, many, EvaluationPath::Exact), explain_plan(scene, one, EvaluationPath::Exact));
+      EXPECT_EQ(explain_plan(scene, many, ExactPath{}), explain_plan(scene, one, ExactPath{}));
     }
   }
 }
@@ -96,7 +96,7 @@ TEST(RenderPlan, InvisibleObjectsAreSkipped) {
   const RenderPlan plan = plan_render(scene);
   EXPECT_FALSE(plan.objects[1].visible);
   EXPECT_TRUE(plan.objects[1].active_lights.empty());
-  EXPECT_NE(explain_plan(scene, plan, EvaluationPath::RGBShortcut).find("not visible"), std::string::npos);
+  EXPECT_NE(explain_plan(scene, plan, RGBPath{}).find("not visible"), std::string::npos);
 }
 
 }  // namespace

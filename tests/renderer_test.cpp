@@ -30,8 +30,8 @@ double max_difference(const ImageRGB& a, const ImageRGB& b) {
 TEST(Renderer, SpectralAndRGBPathsAgreeOnThePaperFigures) {
   for (const auto& figure : paper_figures(48)) {
     for (const auto& tile : figure.tiles) {
-      const Render spectral = render(tile.scene, {EvaluationPath::Spectral});
-      const Render rgb = render(tile.scene, {EvaluationPath::RGBShortcut});
+      const Render spectral = render(tile.scene, {SpectralPath{}});
+      const Render rgb = render(tile.scene, {RGBPath{}});
       EXPECT_LE(max_difference(spectral.cie_rgb, rgb.cie_rgb), 1e-6) << figure.id << " " << tile.label;
     }
   }
@@ -39,7 +39,7 @@ TEST(Renderer, SpectralAndRGBPathsAgreeOnThePaperFigures) {
 
 TEST(Renderer, SphereCoverageAndHighlight) {
   Scene scene = tile_of(paper_figures(101), "fig05", 4).scene;  // n = 10
-  const Render r = render(scene, {EvaluationPath::RGBShortcut});
+  const Render r = render(scene, {RGBPath{}});
   // The sphere of radius 1 in a view 2.3 wide covers π/2.3² of the tile.
   std::size_t covered = 0;
   for (auto c : r.coverage) covered += c;
@@ -59,17 +59,16 @@ TEST(Renderer, ConductorFresnelDiffersFromNormalIncidence) {
   Scene scene = tile_of(paper_figures(64), "fig10", 2).scene;  // gold
   scene.lights.front().spectrum = illuminant("A");
   scene.lights.front().direction = Eigen::Vector3d(1, 0, -0.8).normalized();
-  const Render normal_spectral = render(scene, {EvaluationPath::Spectral});
-  const Render normal_rgb = render(scene, {EvaluationPath::RGBShortcut});
+  const Render normal_spectral = render(scene, {SpectralPath{}});
+  const Render normal_rgb = render(scene, {RGBPath{}});
   EXPECT_LE(max_difference(normal_spectral.cie_rgb, normal_rgb.cie_rgb), 1e-6);
   scene.objects.front().model.metal.fresnel = FresnelModel::ExactConductor;
-  const Render exact = render(scene, {EvaluationPath::Spectral});
+  const Render exact = render(scene, {SpectralPath{}});
   EXPECT_GT(max_difference(exact.cie_rgb, normal_rgb.cie_rgb), 1e-3);
 }
 
 TEST(Renderer, KeepsTheSpectrumAndIntegratesItToThePixel) {
-  RenderOptions options;
-  options.keep_spectrum = true;
+  RenderOptions options{SpectralPath{GridSampling{}, true}};
   const Render r = render(tile_of(paper_figures(32), "fig05", 0).scene, options);
   ASSERT_TRUE(r.spectrum.has_value());
   EXPECT_EQ(r.spectrum->band_count(), 81u);
@@ -81,10 +80,7 @@ TEST(Renderer, KeepsTheSpectrumAndIntegratesItToThePixel) {
 TEST(Renderer, RGBLightAssumptions) {
   Scene scene = tile_of(paper_figures(48), "fig05", 4).scene;
   auto rgb = [&](RGBLights lights) {
-    RenderOptions o;
-    o.path = EvaluationPath::RGBShortcut;
-    o.rgb_lights = lights;
-    return render(scene, o).cie_rgb;
+    return render(scene, {RGBPath{lights}}).cie_rgb;
   };
   EXPECT_LE(max_difference(rgb(RGBLights::White), rgb(RGBLights::Actual)), 1e-7);
   scene.lights.front().spectrum = illuminant("A");
@@ -95,7 +91,7 @@ TEST(Renderer, RGBLightAssumptions) {
 TEST(Renderer, SceneWithoutLuminousLightIsRejected) {
   Scene scene = tile_of(paper_figures(16), "fig05", 0).scene;
   scene.lights.front().spectrum = SpectralDistribution::constant(0.0, {380, 780, 5});
-  EXPECT_THROW(render(scene, {EvaluationPath::RGBShortcut}), InvalidArgument);
+  EXPECT_THROW(render(scene, {RGBPath{}}), InvalidArgument);
 }
 
 }  // namespace
@@ -110,8 +106,7 @@ namespace {
 TEST(Renderer, FilteringTranslucencyIsAProductOfSpectra) {
   Scene scene = tile_of(paper_figures(48), "fig07", 3).scene;  // t_h = 0.8, t_p = 0, yellow wall
   scene.lights.front().spectrum = illuminant("D65");
-  RenderOptions rgb;
-  rgb.path = EvaluationPath::RGBShortcut;
+  const RenderOptions rgb{RGBPath{}};
   EXPECT_LE(max_difference(render(scene, {}).cie_rgb, render(scene, rgb).cie_rgb), 1e-6);
   scene.objects.front().model.translucency.filter = true;
   const double difference = max_difference(render(scene, {}).cie_rgb, render(scene, rgb).cie_rgb);

@@ -18,7 +18,7 @@ min_screenshot_bytes=8000
 
 if [[ ! -x "$chromium" ]]; then
   echo "FAIL: $chromium not found: install Debian's chromium package (apt-get install chromium;" \
-       "it is listed in .ci/debian-packages)" >&2
+       "it is listed in .ci/debian-test-packages)" >&2
   exit 1
 fi
 if [[ ! -s "$report" ]]; then

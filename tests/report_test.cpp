@@ -22,6 +22,7 @@
 #include "analysis/colour_error.hpp"
 #include "analysis/error_statistics.hpp"
 #include "report/heat_map.hpp"
+#include "image/text_renderer.hpp"
 #include "report/html_report.hpp"
 #include "image/image.hpp"
 #include "image/png_io.hpp"
@@ -351,6 +352,23 @@ TEST(ReportHeatMap, ColourBarKeepsTheMapAndShowsBothEnds) {
   for (int y = 30; y < barred.height(); ++y) EXPECT_EQ(barred.at(0, y).matrix(), Eigen::Vector3f::Ones());
 }
 
+TEST(ReportHeatMap, ColourBarMakesRoomForItsLabel) {
+  std::vector<double> values(40 * 30, 1.0);
+  const std::string delta_E00 = "\xCE\x94" "E\xE2\x82\x80\xE2\x82\x80";  // ΔE₀₀
+  const std::string long_label = delta_E00 + " (CIEDE2000) per pixel";
+  const ImageRGB narrow = heat_map_with_colour_bar(values, 40, 30, 1.0, delta_E00);
+  const ImageRGB wide = heat_map_with_colour_bar(values, 40, 30, 1.0, long_label);
+  EXPECT_GT(wide.width(), narrow.width());
+  // The label starts 10 px right of the map (gap at scale 1, 11 px text) and fits whole.
+  EXPECT_GE(wide.width(), 40 + 10 + label_text().measure(long_label, 11).width);
+  int ink_right = -1;
+  for (int y = 0; y < 6 + label_text().line_height(11); ++y)
+    for (int x = 41; x < wide.width(); ++x)
+      if ((wide.at(x, y) != Eigen::Array3f::Ones()).any()) ink_right = std::max(ink_right, x);
+  EXPECT_GT(ink_right, 40 + 10 + label_text().measure(delta_E00, 11).width);
+  EXPECT_LT(ink_right, wide.width() - 1);
+}
+
 // ---- svg_plot ----
 
 TEST(ReportSvg, XmlEscaping) {
@@ -484,15 +502,15 @@ TEST(ReportPng, InMemoryEncodingEqualsTheFile) {
   std::vector<std::uint8_t> rgb(3 * 5 * 4);
   for (std::size_t i = 0; i < rgb.size(); ++i) rgb[i] = static_cast<std::uint8_t>(i * 7);
   const PngWriteOptions options{{{"Software", "specshade"}}, true};
-  const std::vector<std::uint8_t> bytes = encode_png_rgb8(5, 4, rgb, options);
+  const std::vector<std::uint8_t> bytes = encode_png_rgb8(Image8(5, 4, rgb), options);
   const std::string path = temp_path("memory.png");
-  write_png_rgb8(path, 5, 4, rgb, options);
+  write_png_rgb8(path, Image8(5, 4, rgb), options);
   EXPECT_EQ(file_bytes(path), bytes);
-  const PngImageRGB8 back = read_png_rgb8(path);
+  const PngImage back = read_png_rgb8(path);
   fs::remove(path);
-  EXPECT_EQ(back.rgb, rgb);
+  EXPECT_EQ(back.image.bytes(), rgb);
   EXPECT_TRUE(back.has_srgb_chunk);
-  EXPECT_THROW(encode_png_rgb8(5, 4, std::vector<std::uint8_t>(3)), InvalidArgument);
+  EXPECT_THROW(encode_png_rgb8(Image8(5, 4, std::vector<std::uint8_t>(3))), InvalidArgument);
 }
 
 // ---- html_report ----
@@ -531,15 +549,15 @@ TEST(ReportHtml, SelfContainedWithEmbeddedPng) {
     std::ofstream out(path, std::ios::binary);
     out.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
   }
-  const PngImageRGB8 back = read_png_rgb8(path);
+  const PngImage back = read_png_rgb8(path);
   fs::remove(path);
-  ASSERT_EQ(back.width, 4);
-  EXPECT_EQ(back.rgb[0], 255);
-  EXPECT_EQ(back.rgb[1], 0);
-  EXPECT_EQ(back.rgb[2], 0);
-  EXPECT_EQ(back.rgb[3], 64);  // round(0.25 * 255)
-  EXPECT_EQ(back.rgb[4], 128);
-  EXPECT_EQ(back.rgb[5], 255);
+  ASSERT_EQ(back.image.width(), 4);
+  EXPECT_EQ(back.image.bytes()[0], 255);
+  EXPECT_EQ(back.image.bytes()[1], 0);
+  EXPECT_EQ(back.image.bytes()[2], 0);
+  EXPECT_EQ(back.image.bytes()[3], 64);  // round(0.25 * 255)
+  EXPECT_EQ(back.image.bytes()[4], 128);
+  EXPECT_EQ(back.image.bytes()[5], 255);
   EXPECT_TRUE(back.has_srgb_chunk);
 }
 

@@ -7,10 +7,10 @@
 
 #include "shading/models/metal.hpp"
 #include "shading/models/phong.hpp"
-#include "shading/scene/spectral_grid.hpp"
 #include "shading/models/translucency.hpp"
 #include "spectral/datasets.hpp"
 #include "spectral/illuminants.hpp"
+#include "spectral/spectral_grid.hpp"
 
 namespace specshade {
 namespace {

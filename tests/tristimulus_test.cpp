@@ -200,7 +200,7 @@ TEST(Tristimulus, InvalidArgumentsThrow) {
   EXPECT_THROW(sd_to_XYZ(SpectralDistribution::constant(1e308, shape), weights), InvalidArgument);
   // Hand-built weights that do not fit their shape.
   TristimulusWeights broken = weights;
-  broken.shape = {380, 780, 5};
+  broken.wavelengths_nm = SpectralShape{380, 780, 5}.wavelengths_nm();
   EXPECT_THROW(sd_to_XYZ(SpectralDistribution::constant(1.0, shape), broken), InvalidArgument);
   EXPECT_THROW(msds_to_XYZ(patches, broken), InvalidArgument);
 }

@@ -9,13 +9,13 @@
 #include <random>
 #include <vector>
 
-#include "shading/scene/spectral_grid.hpp"
 #include "spectral/cmfs.hpp"
 #include "spectral/datasets.hpp"
 #include "spectral/errors.hpp"
 #include "spectral/integration/gauss_quadrature.hpp"
 #include "spectral/illuminants.hpp"
 #include "spectral/sample_colours.hpp"
+#include "spectral/spectral_grid.hpp"
 #include "spectral/tristimulus.hpp"
 #include "spectral/integration/wavelength_rule.hpp"
 
@@ -33,7 +33,7 @@ double polynomial(const std::vector<double>& a, double wavelength_nm) {
   return v;
 }
 
-std::vector<double> values_at(const WavelengthRule& rule, const std::vector<double>& a) {
+std::vector<double> values_at(const TristimulusWeights& rule, const std::vector<double>& a) {
   std::vector<double> v;
   for (double w : rule.wavelengths_nm) v.push_back(polynomial(a, w));
   return v;
@@ -96,18 +96,49 @@ TEST(GaussQuadrature, RejectsBadMeasures) {
 TEST(WavelengthRule, BruteForceMatchesTristimulusWeightsAndTheSpectralGrid) {
   // x̄ȳz̄, emissive TristimulusWeights (E = 1 -> Y = 100) at 1, 5, 10 and 20 nm.
   for (double interval : {1.0, 5.0, 10.0, 20.0}) {
-    const WavelengthRule rule = brute_force_rule(xyz(), kY, 380, 780, interval);
+    const TristimulusWeights rule = brute_force_rule(xyz(), kY, 380, 780, interval);
     const TristimulusWeights tw =
         tristimulus_weights(Observer::CIE1931_2deg, nullptr, TristimulusMethod::Integration, {380, 780, interval});
     ASSERT_EQ(rule.wavelengths_nm, tw.shape.wavelengths_nm());
-    EXPECT_LE((rule.weights * 100.0 - tw.matrix).cwiseAbs().maxCoeff(), 1e-14 * tw.matrix.cwiseAbs().maxCoeff()) << interval;
-    EXPECT_NEAR(kY * rule.weights.rowwise().sum(), 1.0, 1e-14);
+    EXPECT_LE((rule.matrix * 100.0 - tw.matrix).cwiseAbs().maxCoeff(), 1e-14 * tw.matrix.cwiseAbs().maxCoeff()) << interval;
+    EXPECT_NEAR(kY * rule.matrix.rowwise().sum(), 1.0, 1e-14);
   }
   // CIE 1931 r̄ḡb̄ at 5 nm: the renderer's grid.
-  const WavelengthRule rgb = brute_force_rule(cmfs_CIE1931_RGB(), CIE1931_RGB_luminance(), 380, 780, 5);
+  const TristimulusWeights rgb = brute_force_rule(cmfs_CIE1931_RGB(), CIE1931_RGB_luminance(), 380, 780, 5);
   const SpectralGrid grid({380, 780, 5});
-  EXPECT_LE((rgb.weights - grid.to_CIE_RGB()).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_LE((rgb.matrix - grid.to_CIE_RGB()).cwiseAbs().maxCoeff(), 1e-15);
   EXPECT_EQ(rgb.name, "brute force 5 nm");
+}
+
+TEST(TristimulusWeights, NormaliseScalesTheWhiteToItsLuminance) {
+  const TristimulusWeights raw = point_sampling_weights(xyz(), nullptr, {380, 780, 5}, "x̄ȳz̄ at 5 nm");
+  EXPECT_EQ(raw.k, 1.0);
+  EXPECT_EQ(raw.wavelengths_nm, (SpectralShape{380, 780, 5}.wavelengths_nm()));
+  const double white = kY * raw.matrix.rowwise().sum();
+  TristimulusWeights to_100 = raw, to_1 = raw;
+  normalise(to_100, kY, 100.0);
+  normalise(to_1, kY, 1.0);
+  EXPECT_NEAR(kY * to_100.matrix.rowwise().sum(), 100.0, 1e-12);
+  EXPECT_EQ(to_100.k, 100.0 / white);
+  EXPECT_TRUE(to_1.matrix == raw.matrix / white);  // divided, not multiplied by 1 / white
+  EXPECT_EQ(to_1.k, 1.0 / white);
+  // A white without luminance has no normalisation.
+  TristimulusWeights dark = raw;
+  dark.matrix.setZero();
+  EXPECT_THROW(normalise(dark, kY, 1.0), InvalidArgument);
+}
+
+TEST(TristimulusWeights, TheGridIsBruteForceAndSpansItsNodes) {
+  // The renderer's uniform grid is the r̄ḡb̄ brute-force rule, to the bit.
+  const TristimulusWeights rgb = brute_force_rule(cmfs_CIE1931_RGB(), CIE1931_RGB_luminance(), 380, 780, 5);
+  EXPECT_TRUE(SpectralGrid({380, 780, 5}).to_CIE_RGB() == rgb.matrix);
+  EXPECT_EQ(spanning_shape({400.0, 410.0, 430.0}), (SpectralShape{400, 430, 15}));
+  EXPECT_EQ(spanning_shape({550.0}), (SpectralShape{550, 550, 1}));
+  EXPECT_THROW(spanning_shape({}), InvalidArgument);
+  // CMF rows at table wavelengths are the table's; outside the table (zero extrapolation) 0.
+  const Eigen::MatrixXd c = cmfs_at(xyz(), std::vector<double>{300.0, 555.0});
+  EXPECT_EQ(c.row(0), Eigen::RowVector3d::Zero());
+  EXPECT_EQ(c.row(1), xyz().resampled(std::vector<double>{555.0}).values().row(0));
 }
 
 TEST(WavelengthRule, Cmfs1nmSelectsTheRowsOfA1nmTable) {
@@ -119,19 +150,19 @@ TEST(WavelengthRule, Cmfs1nmSelectsTheRowsOfA1nmTable) {
 
 TEST(WavelengthRule, ASTME2022WithAnIlluminantIsE308At10nm) {
   const auto d65 = illuminant("D65");
-  const WavelengthRule e2022 = astm_e2022_rule(xyz(), kY, 380, 780, 10, &d65);
-  const WavelengthRule e308 = astm_e308_rule(xyz(), kY, d65, 380, 780, 10);
+  const TristimulusWeights e2022 = astm_e2022_rule(xyz(), kY, 380, 780, 10, &d65);
+  const TristimulusWeights e308 = astm_e308_rule(xyz(), kY, d65, 380, 780, 10);
   ASSERT_EQ(e2022.wavelengths_nm, e308.wavelengths_nm);
-  EXPECT_LE((e2022.weights - e308.weights).cwiseAbs().maxCoeff(), 1e-15);
-  EXPECT_NEAR(kY * e308.weights.rowwise().sum(), 1.0, 1e-14);
+  EXPECT_LE((e2022.matrix - e308.matrix).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_NEAR(kY * e308.matrix.rowwise().sum(), 1.0, 1e-14);
   // E308 at 20 nm folds the 20 -> 10 nm interpolation; E2022's own 20 nm table is close but not equal.
-  const WavelengthRule e2022_20 = astm_e2022_rule(xyz(), kY, 380, 780, 20, &d65);
-  const WavelengthRule e308_20 = astm_e308_rule(xyz(), kY, d65, 380, 780, 20);
-  const double difference = (e2022_20.weights - e308_20.weights).cwiseAbs().maxCoeff();
+  const TristimulusWeights e2022_20 = astm_e2022_rule(xyz(), kY, 380, 780, 20, &d65);
+  const TristimulusWeights e308_20 = astm_e308_rule(xyz(), kY, d65, 380, 780, 20);
+  const double difference = (e2022_20.matrix - e308_20.matrix).cwiseAbs().maxCoeff();
   std::printf("[ measured ] D65 20 nm weights: max |E2022 20 nm - E308 (20 -> 10 nm)| = %.2e (max weight %.2e)\n",
-              difference, e308_20.weights.maxCoeff());
+              difference, e308_20.matrix.maxCoeff());
   EXPECT_GT(difference, 1e-6);
-  EXPECT_LT(difference, 0.05 * e308_20.weights.maxCoeff());
+  EXPECT_LT(difference, 0.05 * e308_20.matrix.maxCoeff());
   // E308 applied to the ColorChecker reproduces tristimulus_weights.
   const auto& patches = dataset("reflectances/colorchecker_babelcolor_avg.csv").distributions;
   const Eigen::Matrix3Xd expected =
@@ -141,26 +172,26 @@ TEST(WavelengthRule, ASTME2022WithAnIlluminantIsE308At10nm) {
     EXPECT_LE((XYZ - expected.col(static_cast<Eigen::Index>(p))).cwiseAbs().maxCoeff(), 1e-12) << p;
   }
   // Without an illuminant: E = 1 has luminance 1.
-  const WavelengthRule e = astm_e2022_rule(xyz(), kY, 380, 780, 10);
-  EXPECT_NEAR(kY * e.weights.rowwise().sum(), 1.0, 1e-14);
+  const TristimulusWeights e = astm_e2022_rule(xyz(), kY, 380, 780, 10);
+  EXPECT_NEAR(kY * e.matrix.rowwise().sum(), 1.0, 1e-14);
   EXPECT_EQ(e.name, "ASTM E2022 10 nm");
 }
 
 // Σ_c (Gauss rule)(S) / Σ_c (Gauss rule)(1) against the same for 1 nm brute force: Gauss with
 // w = x̄ + ȳ + z̄ is exact on the discrete 1 nm measure for polynomial S of degree <= 2k - 1.
 TEST(WavelengthRule, GaussianQuadratureIsExactForPolynomialsUpToDegree2kMinus1) {
-  const WavelengthRule brute = brute_force_rule(xyz(), kY, 380, 780, 1);
+  const TristimulusWeights brute = brute_force_rule(xyz(), kY, 380, 780, 1);
   std::mt19937_64 rng(1988);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  const auto channel_sum = [](const WavelengthRule& rule, const std::vector<double>& values) {
+  const auto channel_sum = [](const TristimulusWeights& rule, const std::vector<double>& values) {
     return integrate(rule, values).sum();
   };
   double worst = 0.0, smallest_miss = 1e300;
   for (std::size_t k : {3u, 4u, 6u, 8u, 12u, 16u}) {
-    const WavelengthRule gauss = gaussian_quadrature_rule(xyz(), kY, 380, 780, k);
+    const TristimulusWeights gauss = gaussian_quadrature_rule(xyz(), kY, 380, 780, k);
     ASSERT_EQ(gauss.wavelengths_nm.size(), k);
     EXPECT_EQ(gauss.name, "Gauss k=" + std::to_string(k));
-    EXPECT_NEAR(kY * gauss.weights.rowwise().sum(), 1.0, 1e-14);
+    EXPECT_NEAR(kY * gauss.matrix.rowwise().sum(), 1.0, 1e-14);
     for (double node : gauss.wavelengths_nm) {
       EXPECT_GT(node, 380.0);
       EXPECT_LT(node, 780.0);
@@ -207,8 +238,8 @@ TEST(WavelengthRule, GaussianQuadratureForCIERGBConvergesOnASmoothSpectrum) {
   for (QuadratureWeight weight : {QuadratureWeight::SumOfAbsoluteChannels, QuadratureWeight::AbsoluteLuminance}) {
     std::vector<double> errors;
     for (std::size_t k : {3u, 8u, 16u, 24u}) {
-      const WavelengthRule gauss = gaussian_quadrature_rule(cmfs_CIE1931_RGB(), l, 380, 780, k, weight);
-      EXPECT_NEAR(l * gauss.weights.rowwise().sum(), 1.0, 1e-14);
+      const TristimulusWeights gauss = gaussian_quadrature_rule(cmfs_CIE1931_RGB(), l, 380, 780, k, weight);
+      EXPECT_NEAR(l * gauss.matrix.rowwise().sum(), 1.0, 1e-14);
       errors.push_back((integrate(gauss, a) - reference).norm() / reference.norm());
     }
     std::printf("[ measured ] Gauss r̄ḡb̄, illuminant A, w = %s: relative |dRGB| k = 3, 8, 16, 24: %.1e %.1e %.1e %.1e\n",
@@ -231,7 +262,7 @@ TEST(WavelengthRule, RejectsBadArguments) {
   EXPECT_THROW(brute_force_rule(two, kY, 400, 600, 100), InvalidArgument);
   // Outside the CMF tables the white has no luminance.
   EXPECT_THROW(brute_force_rule(cmfs_CIE1931_RGB(), CIE1931_RGB_luminance(), 900, 1000, 10), InvalidArgument);
-  const WavelengthRule rule = brute_force_rule(xyz(), kY, 380, 780, 10);
+  const TristimulusWeights rule = brute_force_rule(xyz(), kY, 380, 780, 10);
   EXPECT_THROW(integrate(rule, std::vector<double>(40, 1.0)), InvalidArgument);
 }
 

@@ -97,8 +97,12 @@ double index_from_normal_reflectance(double R) {
   return std::min((1.0 + s) * (1.0 + s) / (1.0 - r), kMaxIndexFromReflectance);
 }
 
+double schlick_weight(double cos_theta) { return std::pow(1.0 - clamp_cosine(cos_theta), 5.0); }
+
 double fresnel_schlick(double cos_theta, double F0_in) {
   const double F0 = clamp_unit(F0_in);
+  // (1 − cos θ)⁵ as m²·m²·m: it may differ from schlick_weight's std::pow in the last bit, and
+  // the spectral Schlick outputs are defined with this rounding.
   const double m = 1.0 - clamp_cosine(cos_theta);
   const double m2 = m * m;
   return clamp_unit(F0 + (1.0 - F0) * m2 * m2 * m);  // Schlick 1994
@@ -117,15 +121,20 @@ FresnelModel parse_fresnel_model(std::string_view name) { return parse_enum(name
 
 std::string to_string(FresnelModel model) { return enum_name(model, kFresnelModelNames); }
 
-double fresnel(FresnelModel model, double cos_theta, double n, double k) {
+bool reads_complex_index(FresnelModel model) { return model == FresnelModel::ExactConductor; }
+
+double fresnel(FresnelModel model, double cos_theta, double R0, double n, double k) {
   switch (model) {
-    case FresnelModel::NormalIncidence: return normal_incidence_reflectance(n, k);  // assumption 3
-    case FresnelModel::CookTorranceFromR:
-      return fresnel_dielectric_cook_torrance(cos_theta, index_from_normal_reflectance(normal_incidence_reflectance(n, k)));
+    case FresnelModel::NormalIncidence: return R0;  // assumption 3
+    case FresnelModel::CookTorranceFromR: return fresnel_dielectric_cook_torrance(cos_theta, index_from_normal_reflectance(R0));
     case FresnelModel::ExactConductor: return fresnel_conductor(cos_theta, n, k);
-    case FresnelModel::Schlick: return fresnel_schlick(cos_theta, normal_incidence_reflectance(n, k));
+    case FresnelModel::Schlick: return fresnel_schlick(cos_theta, R0);
   }
   throw InvalidArgument("unknown FresnelModel " + std::to_string(static_cast<int>(model)));
+}
+
+double fresnel(FresnelModel model, double cos_theta, double n, double k) {
+  return fresnel(model, cos_theta, normal_incidence_reflectance(n, k), n, k);
 }
 
 }  // namespace specshade

@@ -2,8 +2,9 @@
 // Fresnel reflectance at one wavelength, from a medium of index 1 onto a surface of complex
 // index n + ik (PAPER.md section 4): the exact conductor formula (Born & Wolf), the paper's
 // eq. (19) for a real index (Cook & Torrance 1982) with n from the normal-incidence
-// reflectance, Schlick's (1994) approximation, and the paper's assumption 3, F(λ, θ) ≈ F(λ, 0).
-// The caller lifts these over wavelengths with a loop.
+// reflectance, Schlick's (1994) approximation, and the paper's assumption 3, F(λ, θ) ≈ F(λ, 0);
+// one switch over these models, and the same lifted over the wavelengths of a spectrum (as
+// pbrt-v4 lifts FrComplex to a SampledSpectrum): every evaluation path calls these.
 //
 // Domains and degenerate limits — every function returns a finite value in [0, 1]:
 // - cos θ is clamped to [0, 1] (clamp_cosine: back-facing or NaN gives 0, i.e. grazing;
@@ -16,8 +17,12 @@
 // - n = 1, k = 0 (no interface): R = 0 at every angle, grazing included (the limit θ -> 90°
 //   at fixed n = 1; the grazing value for n != 1 is 1).
 
+#include <Eigen/Core>
 #include <string>
 #include <string_view>
+#include <type_traits>
+
+#include "spectral/errors.hpp"
 
 namespace specshade {
 
@@ -56,8 +61,21 @@ double fresnel_dielectric_cook_torrance(double c, double n);
 inline constexpr double kMaxIndexFromReflectance = 36028797018963964.0;  // 2⁵⁵ − 4, at R = 1 − 2⁻⁵³
 double index_from_normal_reflectance(double R);
 
+// Schlick's weight (1 − cos θ)⁵ of the form on colours below, cos θ clamped to [0, 1] (NaN
+// counts as 0, grazing).
+double schlick_weight(double cos_theta);
+
 // Schlick (1994): F = F0 + (1 − F0)(1 − cos θ)⁵. F0 clamped to [0, 1] (NaN counts as 0).
 double fresnel_schlick(double cos_theta, double F0);
+
+// Schlick's form on colours, C_0 + (C_s − C_0)(1 − cos θ)⁵, with C_0 = ∫ c̄ R I dλ the object's
+// colour and C_s = ∫ c̄ I dλ the light's: the integral of the spectral Schlick term
+// [R + (1 − R)(1 − cos θ)⁵] I, which is linear in R (so exact in RGB). Value: RGB or any
+// Eigen array or vector of colour channels.
+template <class Value>
+Value fresnel_schlick_colour(double cos_theta, const Value& object_colour, const Value& light_colour) {
+  return object_colour + (light_colour - object_colour) * schlick_weight(cos_theta);
+}
 
 enum class FresnelModel {
   NormalIncidence,    // F(λ, θ) ≈ F(λ, 0) = R0, the paper's assumption 3
@@ -70,8 +88,32 @@ enum class FresnelModel {
 FresnelModel parse_fresnel_model(std::string_view name);
 std::string to_string(FresnelModel model);
 
-// The model evaluated from the complex index n + ik at cos θ (= V·H in eq. 10); R0 as in
-// normal_incidence_reflectance for the normal-incidence, eq. (19) and Schlick models.
+// Whether the model reads the complex index n + ik (the conductor) rather than R0 alone.
+bool reads_complex_index(FresnelModel model);
+
+// The model at cos θ (= V·H in eq. (10)) for a surface of normal-incidence reflectance R0
+// and complex index n + ik: the conductor reads n and k, the other models R0 only (n, k
+// unused). The one switch over the models.
+double fresnel(FresnelModel model, double cos_theta, double R0, double n, double k);
+
+// The model from the complex index alone: R0 = normal_incidence_reflectance(n, k).
 double fresnel(FresnelModel model, double cos_theta, double n, double k);
+
+// The model over the wavelengths of a spectrum, sample by sample: F(λ_i) = fresnel(model,
+// cos θ, R0(λ_i), n(λ_i), k(λ_i)). Samples: an Eigen column array or vector (Spectrum,
+// Eigen::VectorXd). n and k are read only where reads_complex_index(model) and may be empty
+// otherwise; then they must have R0's length, else InvalidArgument.
+template <class Samples>
+  requires(!std::is_arithmetic_v<Samples>)
+Samples fresnel(FresnelModel model, double cos_theta, const Samples& R0, const Samples& n, const Samples& k) {
+  const bool index = reads_complex_index(model);
+  if (index && (n.size() != R0.size() || k.size() != R0.size()))
+    throw InvalidArgument("fresnel: the " + to_string(model) + " model needs n and k on the wavelengths of R0 (" +
+                          std::to_string(R0.size()) + " samples; got n " + std::to_string(n.size()) + ", k " +
+                          std::to_string(k.size()) + ")");
+  Samples F(R0.size());
+  for (Eigen::Index i = 0; i < F.size(); ++i) F(i) = fresnel(model, cos_theta, R0(i), index ? n(i) : 0.0, index ? k(i) : 0.0);
+  return F;
+}
 
 }  // namespace specshade

@@ -15,11 +15,11 @@
 namespace specshade {
 
 struct ShadingGeometry {
-  double cos_theta = 0;       // N·L, the angle of incidence θ (eq. 1)
-  double cos_delta = 0;       // R·V, δ between the mirror direction and the viewer (eq. 1)
-  double cos_alpha = 0;       // N·H, α between N and the half vector (eq. 13)
-  double cos_view = 0;        // N·V, β of Kay's enhancement (eq. 6) and the 1/(N·V) of eq. (10)
-  double cos_half_view = 0;   // V·H, θ of the metal Fresnel term (eq. 10, 19)
+  double cos_theta = 0;       // N·L, the angle of incidence θ (eq. (1))
+  double cos_delta = 0;       // R·V, δ between the mirror direction and the viewer (eq. (1))
+  double cos_alpha = 0;       // N·H, α between N and the half vector (eq. (13), eq. (17))
+  double cos_view = 0;        // N·V, β of Kay's enhancement (eq. (6)) and the 1/(N·V) of eq. (10)
+  double cos_half_view = 0;   // V·H, θ of the metal Fresnel term (eq. (10), eq. (19))
   bool lit = false;           // N·L > 0
   bool has_half_vector = false;
 

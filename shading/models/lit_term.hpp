@@ -1,6 +1,6 @@
 #pragma once
 // What one light brings to a shading point, in either representation (spectral or RGB), so
-// that each model is written once (PAPER.md: eq. (1) → (2), (9) → (11)).
+// that each model is written once (PAPER.md: eq. (1) → eq. (2), eq. (9) → eq. (11)).
 
 #include "shading/models/geometry.hpp"
 

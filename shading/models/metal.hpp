@@ -1,6 +1,7 @@
 #pragma once
-// Metals (PAPER.md §4): the microfacet model eq. (9)/(10) and its RGB forms eq. (11)/(12),
-// and the cheaper cosine-power forms eq. (15) and (16). Generic over Spectrum / RGB.
+// Metals (PAPER.md §4): the microfacet model eq. (9), eq. (10) and its RGB forms eq. (11),
+// eq. (12), and the cheaper cosine-power forms eq. (15) and eq. (16). Generic over
+// Spectrum / RGB.
 //
 // Each light's term carries in `object` what the representation knows of F(λ, θ) I_e(λ):
 // spectrally the product for this pixel's θ (Fresnel evaluated per wavelength), in RGB the
@@ -13,29 +14,18 @@
 #include <span>
 
 #include "shading/models/lit_term.hpp"
+#include "shading/models/microfacet.hpp"
 
 namespace specshade {
 
-// G / (N·V) with G of eq. (18): min{1, 2(N·H)(N·V)/(V·H), 2(N·H)(N·L)/(V·H)} / (N·V), written
-// so that N·V → 0 and V·H → 0 stay finite: min{1/(N·V), 2(N·H)/(V·H), 2(N·H)(N·L)/((V·H)(N·V))}.
-// 0 where the light is behind the surface or the half vector is undefined (L = −V).
-inline double attenuation_over_cos_view(const ShadingGeometry& g) {
-  if (!g.lit || !g.has_half_vector) return 0.0;
-  constexpr double kTiny = 1e-300;
-  const double inv_nv = 1.0 / std::max(g.cos_view, kTiny);
-  if (!(g.cos_half_view > 0.0)) return 0.0;  // only for L = −V, excluded above; kept for safety
-  const double masking = 2.0 * g.cos_alpha / g.cos_half_view;
-  return std::min({inv_nv, masking, masking * g.cos_theta * inv_nv});
-}
-
-// The specular term of eq. (10) without F and the 1/π: D(α) G / (N·V).
+// The specular term of eq. (10) without F and the 1/π: D(α) G / (N·V), G of eq. (18).
 template <class Distribution>
 double microfacet_factor(const ShadingGeometry& g, const Distribution& D) {
   if (!g.lit || !g.has_half_vector) return 0.0;
   return std::min(D(g.cos_alpha) * attenuation_over_cos_view(g), 0x1.fffffffffffffp+1023);  // saturate at DBL_MAX: Inf · 0 = NaN
 }
 
-// eq. (9)/(10) (spectral) and eq. (11) (RGB) with specular_scale = 1/π; eq. (12) and its
+// eq. (9), eq. (10) (spectral) and eq. (11) (RGB) with specular_scale = 1/π; eq. (12) and its
 // spectral analogue with specular_scale = 1 (the normalisation drops the 1/π, PAPER.md):
 //   S = I_a R_a + Σ_e a_e · specular_scale · F(λ, θ_e) I_e D(α_e) G_e / (N·V)
 // ambient_reflected is I_a(λ) R_a(λ) (RGB: d C_0 under assumptions 1 and 4).
@@ -53,10 +43,10 @@ Value metal_microfacet(const Value& ambient_reflected, std::span<const LitTerm<V
   return c;
 }
 
-inline constexpr double kEq11SpecularScale = 1.0 / std::numbers::pi;  // eq. (10), (11)
+inline constexpr double kEq11SpecularScale = 1.0 / std::numbers::pi;  // eq. (10), eq. (11)
 inline constexpr double kEq12SpecularScale = 1.0;                      // eq. (12)
 
-// One cosine-power lobe of eq. (15)/(16): a (cos)^exponent.
+// One cosine-power lobe of eq. (15), eq. (16): a (cos)^exponent.
 struct CosineLobe {
   double a = 1.0;
   double exponent = 10.0;

@@ -28,9 +28,9 @@ double beckmann(double m, double cos_alpha) {
   const double tan_over_m = std::sqrt((1.0 - c) * (1.0 + c)) / c / m;  // may be +inf, never NaN
   const double exponent = tan_over_m * tan_over_m;                    // tan²α/m²
   const double denominator = m * m * c2 * c2;                          // m² cos⁴α
-  if (denominator >= DBL_MIN)                                          // eq. (13), direct
+  if (denominator >= DBL_MIN)                                          // eq. (17), direct
     return std::min(std::exp(-exponent) / denominator, kBeckmannCap);
-  // m² cos⁴α underflows: eq. (13) in logarithms, log D = −tan²α/m² − 2 log m − 4 log cos α.
+  // m² cos⁴α underflows: eq. (17) in logarithms, log D = −tan²α/m² − 2 log m − 4 log cos α.
   const double log_D = -exponent - 2.0 * std::log(m) - 4.0 * std::log(c);
   return log_D >= std::log(kBeckmannCap) ? kBeckmannCap : std::exp(log_D);
 }
@@ -62,16 +62,22 @@ double highlight_centre_value(double d, std::span<const BeckmannLobe> lobes) {
   return d + two_lobe_beckmann(lobes, 1.0);  // eq. (12) at α = 0: d + D(0)
 }
 
-double geometric_attenuation(const ShadingGeometry& geometry) {
+double attenuation_over_cos_view(const ShadingGeometry& geometry) {
   if (!geometry.lit || !geometry.has_half_vector) return 0.0;
   const double n_dot_h = clamp_cosine(geometry.cos_alpha);
   const double n_dot_v = clamp_cosine(geometry.cos_view);
   const double n_dot_l = clamp_cosine(geometry.cos_theta);
   const double v_dot_h = clamp_cosine(geometry.cos_half_view);
-  const double numerator = 2.0 * n_dot_h * std::min(n_dot_v, n_dot_l);  // the smaller of the two terms
-  if (!(numerator > 0.0)) return 0.0;  // grazing view or light; also the V·H -> 0 limit (see header)
-  if (numerator >= v_dot_h) return 1.0;  // includes V·H = 0 (ratio +∞)
-  return numerator / v_dot_h;            // eq. (18), in (0, 1)
+  if (!(n_dot_h > 0.0 && n_dot_l > 0.0)) return 0.0;  // G = 0
+  constexpr double kTiny = 1e-300;  // caps 1/(N·V) at N·V = 0, so that the minimum is the limit
+  const double inv_n_dot_v = 1.0 / std::max(n_dot_v, kTiny);
+  if (!(v_dot_h > 0.0)) return n_dot_v > 0.0 ? inv_n_dot_v : 0.0;  // the ratios are +∞ (see header)
+  const double masking = 2.0 * n_dot_h / v_dot_h;
+  return std::min({inv_n_dot_v, masking, masking * n_dot_l * inv_n_dot_v});  // eq. (18) / (N·V)
+}
+
+double geometric_attenuation(const ShadingGeometry& geometry) {
+  return std::min(1.0, clamp_cosine(geometry.cos_view) * attenuation_over_cos_view(geometry));  // eq. (18)
 }
 
 }  // namespace specshade

@@ -1,7 +1,7 @@
 #pragma once
-// Coloured objects with highlights (PAPER.md §2): Phong's model, eq. (1)/(2), and the paper's
-// white-highlight modification, eq. (3)/(4). Generic over the representation: Value is a
-// Spectrum (S(λ) before integration) or an RGB colour (after), with the same code.
+// Coloured objects with highlights (PAPER.md §2): Phong's model, eq. (1), eq. (2), and the
+// paper's white-highlight modification, eq. (3), eq. (4). Generic over the representation:
+// Value is a Spectrum (S(λ) before integration) or an RGB colour (after), with the same code.
 //
 // Several lights and an ambient light generalise the single-light equations: the ambient
 // term d·C·I of eq. (1) is carried by an ambient light I_a of its own, and each light e adds
@@ -26,7 +26,7 @@ inline double phong_highlight(const ShadingGeometry& g, double n) {
   return g.lit ? std::pow(g.cos_delta, n) : 0.0;
 }
 
-// eq. (1) (Value = Spectrum) / eq. (2) (Value = RGB):
+// eq. (1) (Value = Spectrum), eq. (2) (Value = RGB):
 //   S = d C I_a + Σ_e a_e [(1 − d) cosθ_e C I_e + W (cos δ_e)^n I_e]
 template <class Value>
 Value phong(const Value& ambient_object, std::span<const LitTerm<Value>> lights, const PhongParameters& p) {
@@ -48,7 +48,7 @@ Value phong_diffuse(const Value& ambient_object, std::span<const LitTerm<Value>>
   return c;
 }
 
-// The highlight blend of eq. (3)/(4) towards the display white:
+// The highlight blend of eq. (3), eq. (4) towards the display white:
 //   C̄ = C̄_1 + W (cos δ)^n (C̄_max − C̄_1),
 // applied for each light in turn, so that C̄_max − C̄ = (C̄_max − C̄_1) Π_e (1 − W h_e) (order-free).
 template <class Value>
@@ -60,7 +60,7 @@ Value blend_highlights(const Value& base, std::span<const LitTerm<Value>> lights
   return white - keep * (white - base);
 }
 
-// eq. (3)/(4): Phong with the highlight blended towards the display white C̄_max.
+// eq. (3), eq. (4): Phong with the highlight blended towards the display white C̄_max.
 template <class Value>
 Value phong_white_highlight(const Value& ambient_object, std::span<const LitTerm<Value>> lights, const Value& white,
                             const PhongParameters& p) {

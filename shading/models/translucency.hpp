@@ -1,6 +1,6 @@
 #pragma once
 // Translucent objects (PAPER.md §3): Newell's mix eq. (5), Kay's enhancement eq. (6), and the
-// paper's combination with a white highlight, eq. (7)/(8). Generic over Spectrum / RGB.
+// paper's combination with a white highlight, eq. (7), eq. (8). Generic over Spectrum / RGB.
 
 #include <algorithm>
 #include <cmath>
@@ -34,7 +34,7 @@ Value newell_mix(const Value& behind, const Value& surface, double t) {
   return (1.0 - t) * behind + t * surface;
 }
 
-// eq. (7)/(8): C̄ = C̄_1 + w (cos δ)^n (C̄_max − C̄_1),
+// eq. (7), eq. (8): C̄ = C̄_1 + w (cos δ)^n (C̄_max − C̄_1),
 //              C̄_1 = (1 − t) C̄_B + t [d + (1 − d) cos θ] C̄_0, t from eq. (6).
 // behind is C̄_B, the colour of what lies behind (itself shaded, e.g. with eq. (4)); it arrives
 // already multiplied by the object's transmission when p.filter is set (spectrally T(λ) S_B(λ);

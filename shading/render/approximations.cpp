@@ -1,7 +1,7 @@
 #include "shading/render/approximations.hpp"
 
 #include "shading/render/prepared_scene.hpp"
-#include "shading/scene/spectral_grid.hpp"
+#include "spectral/spectral_grid.hpp"
 
 namespace specshade {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "shading/render/renderer.hpp"
+#include "shading/render/rgb_lights.hpp"
 #include "shading/scene/scene.hpp"
 
 namespace specshade {
@@ -16,7 +16,7 @@ struct Approximation {
 };
 
 // The approximations the RGB path makes for this scene under the light assumption. An empty
-// list means the RGB path is exact for the scene (eq. (1) → (2) holds: every λ-dependent
+// list means the RGB path is exact for the scene (eq. (1) → eq. (2) holds: every λ-dependent
 // factor is one light spectrum times one material spectrum).
 std::vector<Approximation> scene_approximations(const Scene& scene, RGBLights rgb_lights);
 

@@ -1,5 +1,5 @@
 #pragma once
-// The evaluation paths of the renderer as policies for shade() (shade.hpp).
+// How each evaluation path (render_paths.hpp) reads a scene's terms: the policies of shade() (shade.hpp).
 
 #include <cmath>
 
@@ -15,13 +15,13 @@ namespace specshade {
 // from, how the light behind a filter is filtered, and the Fresnel-weighted light of a metal.
 
 // S(λ) per pixel.
-struct SpectralPath {
+struct SpectralShading {
   using Value = Spectrum;
   const PreparedScene& p;
   const ObjectTerms<Spectrum>& terms(std::size_t i) const { return p.objects[i].spectral; }
   const Value& white() const { return p.white_spectrum; }
   const Value& background() const { return p.background_spectrum; }
-  SpectralPath behind(std::size_t) const { return *this; }
+  SpectralShading behind(std::size_t) const { return *this; }
   void filter(Value& behind_value, std::size_t i) const { behind_value *= p.objects[i].transmission_spectral; }
   Value fresnel_light(std::size_t i, std::size_t e, double cos_theta, FresnelModel model) const {
     return fresnel_times_light(p.objects[i], e, cos_theta, model);
@@ -32,13 +32,13 @@ struct SpectralPath {
 // (assumption 3), or Schlick's form on the RGB colours, C_0 + (C_s − C_0)(1 − cos θ)^5 (which
 // is the integral of the spectral Schlick term: it is linear in R). eq. (19) and the conductor
 // term need a spectrum, so the RGB path makes assumption 3 for them.
-struct RGBPath {
+struct RGBShading {
   using Value = RGB;
   const PreparedScene& p;
   const ObjectTerms<RGB>& terms(std::size_t i) const { return p.objects[i].rgb; }
   const Value& white() const { return p.white_rgb; }
   const Value& background() const { return p.background_rgb; }
-  RGBPath behind(std::size_t) const { return *this; }
+  RGBShading behind(std::size_t) const { return *this; }
   void filter(Value& behind_value, std::size_t i) const { behind_value *= p.objects[i].transmission_rgb; }
   Value fresnel_light(std::size_t i, std::size_t e, double cos_theta, FresnelModel model) const {
     const ObjectTerms<RGB>& t = p.objects[i].rgb;
@@ -48,7 +48,7 @@ struct RGBPath {
 };
 
 // Integrals of the products, seen through the filter set `mask` (exact_terms.hpp).
-struct ExactPath {
+struct ExactShading {
   using Value = RGB;
   const ExactTerms& exact;
   const RenderPlan& plan;
@@ -62,7 +62,7 @@ struct ExactPath {
   const Value& white() const { return m->white; }
   const Value& background() const { return m->background; }
   // Behind a filter the products carry its transmission: T(λ) is inside the integrals.
-  ExactPath behind(std::size_t i) const {
+  ExactShading behind(std::size_t i) const {
     if (plan.filter_bit[i] < 0) return *this;
     return {exact, plan, &exact.mask_terms(m->mask | FilterMask{1} << plan.filter_bit[i])};
   }
@@ -82,13 +82,13 @@ struct ExactPath {
 
 // Coefficients on the scene's linear basis (linear_basis_scene.hpp). Value holds m
 // coefficients, not a spectrum: filtering multiplies by the transmission's m × m matrix.
-struct LinearBasisPath {
+struct LinearBasisShading {
   using Value = Spectrum;
   const LinearBasisScene& b;
   const ObjectTerms<Spectrum>& terms(std::size_t i) const { return b.objects[i]; }
   const Value& white() const { return b.white; }
   const Value& background() const { return b.background; }
-  LinearBasisPath behind(std::size_t) const { return *this; }
+  LinearBasisShading behind(std::size_t) const { return *this; }
   void filter(Value& behind_value, std::size_t i) const { behind_value = (b.transmission[i] * behind_value.matrix()).array(); }
   Value fresnel_light(std::size_t i, std::size_t e, double cos_theta, FresnelModel model) const {
     if (model == FresnelModel::NormalIncidence) return b.objects[i].object_light[e];

@@ -13,25 +13,9 @@ double fresnel_table_tolerance(double delta_E00_tolerance) {
   return delta_E00_tolerance / 100.0;
 }
 
-Spectrum fresnel_spectrum(const PreparedObject& o, double cos_theta, FresnelModel model) {
-  Spectrum F(o.reflectance.size());
-  for (Eigen::Index i = 0; i < F.size(); ++i) {
-    const double R0 = o.reflectance(i);
-    switch (model) {
-      case FresnelModel::ExactConductor: F(i) = fresnel(model, cos_theta, o.n(i), o.k(i)); break;
-      case FresnelModel::Schlick: F(i) = fresnel_schlick(cos_theta, R0); break;
-      case FresnelModel::CookTorranceFromR:
-        F(i) = fresnel_dielectric_cook_torrance(cos_theta, index_from_normal_reflectance(R0));
-        break;
-      case FresnelModel::NormalIncidence: F(i) = R0; break;
-    }
-  }
-  return F;
-}
-
 Spectrum fresnel_times_light(const PreparedObject& o, std::size_t light, double cos_theta, FresnelModel model) {
   if (model == FresnelModel::NormalIncidence) return o.spectral.object_light[light];
-  return fresnel_spectrum(o, cos_theta, model) * o.spectral.light[light];
+  return fresnel(model, cos_theta, o.reflectance, o.n, o.k) * o.spectral.light[light];
 }
 
 ExactTerms::ExactTerms(const Scene& scene, const PreparedScene& p, const RenderPlan& plan, double delta_E00_tolerance) {
@@ -77,7 +61,7 @@ ExactTerms::ExactTerms(const Scene& scene, const PreparedScene& p, const RenderP
         }
         x.fresnel = FresnelIntegralTable::build(
             [&](double c) {
-              const Eigen::VectorXd G = weights * fresnel_spectrum(o, c, f).matrix();
+              const Eigen::VectorXd G = weights * fresnel(f, c, o.reflectance, o.n, o.k).matrix();
               return FresnelIntegralTable::Values(Eigen::Map<const Eigen::MatrixXd>(G.data(), 3, K));
             },
             table_tolerance);

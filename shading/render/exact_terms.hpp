@@ -1,5 +1,5 @@
 #pragma once
-// The exact path (issue 5): in the paper's models every geometric factor (cosines, D, G, t,
+// The exact path: in the paper's models every geometric factor (cosines, D, G, t,
 // a_e) is independent of λ, so the integral over λ of a pixel's S(λ) is a sum of geometric
 // weights times integrals of products of spectra — C I_e, I_e, C I_a, the background, each
 // times the transmissions T of the filters in front — plus, for metals, integrals of
@@ -55,11 +55,8 @@ class ExactTerms {
   int largest_table_ = 0;
 };
 
-// F(λ, θ) of a metal on the grid for a Fresnel model (R0 = the object's reflectance).
-Spectrum fresnel_spectrum(const PreparedObject& o, double cos_theta, FresnelModel model);
-
 // The Fresnel-weighted light F(λ, θ) I_e(λ) of a metal on the grid (the spectral path's
-// term, and what the tables integrate).
+// term; the tables integrate the same F(λ, θ), fresnel() over the object's R0 = R(λ) and n, k).
 Spectrum fresnel_times_light(const PreparedObject& o, std::size_t light, double cos_theta, FresnelModel model);
 
 }  // namespace specshade

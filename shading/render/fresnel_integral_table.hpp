@@ -3,7 +3,7 @@
 //   G_k(c) = ∫ c̄(λ) F(λ, c) W_k(λ) dλ,   c = cos θ = V·H in [0, 1], k = 0 .. K−1,
 // tabulated once per metal for all its lights at once (F(λ, c) is evaluated once per node and
 // integrated against every W_k), so that a pixel costs an interpolation instead of a Fresnel
-// evaluation per wavelength (issue 5: the exact path). W_k is light k, times the transmission
+// evaluation per wavelength (the exact path). W_k is light k, times the transmission
 // of any filter in front.
 //
 // Nodes are uniform in u = √c (denser towards grazing incidence, where eq. (19) for a
@@ -17,7 +17,7 @@
 #include <functional>
 #include <vector>
 
-#include "shading/scene/spectral_grid.hpp"
+#include "spectral/spectral_grid.hpp"
 
 namespace specshade {
 

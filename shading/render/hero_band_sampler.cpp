@@ -52,7 +52,7 @@ RGB HeroBandSampler::pixel(const RenderPlan& plan, const std::vector<Hit>& hits,
     const int hero = std::min(N - 1, static_cast<int>(rng.uniform() * N));
     const std::array<int, 4> bands = bands_of(hero, N);
     gather(bands);
-    Spectrum S = shade(SpectralPath{sample_}, sample_, plan, hits, 0, scratch_);
+    Spectrum S = shade(SpectralShading{sample_}, sample_, plan, hits, 0, scratch_);
     make_finite(S);
     for (int q = 0; q < 4; ++q) sum += w.col(bands[static_cast<std::size_t>(q)]).array() * S(q);
   }

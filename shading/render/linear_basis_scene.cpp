@@ -1,9 +1,9 @@
 #include "shading/render/linear_basis_scene.hpp"
 
-#include <Eigen/SVD>
 #include <algorithm>
 
 #include "spectral/errors.hpp"
+#include "spectral/integration/linear_basis.hpp"
 
 namespace specshade {
 
@@ -30,15 +30,15 @@ LinearBasisScene project_scene(const PreparedScene& full, int components) {
     A.col(column++) = product->matrix();
     for (const Spectrum* T : filters) A.col(column++) = (*product * *T).matrix();
   }
-  const Eigen::BDCSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeThinU);
-  const Eigen::VectorXd sigma = svd.singularValues();
+  const LeftSingularVectors svd = left_singular_vectors(A, false);
+  const Eigen::VectorXd& sigma = svd.singular_values;
   Eigen::Index rank = 0;
   while (rank < sigma.size() && sigma(rank) > 1e-12 * sigma(0)) ++rank;
   const Eigen::Index m = std::min<Eigen::Index>(components, std::max<Eigen::Index>(rank, 1));
 
   LinearBasisScene b;
   b.full = &full;
-  b.basis = svd.matrixU().leftCols(m);
+  b.basis = svd.vectors.leftCols(m);
   b.to_CIE_RGB = full.grid.to_CIE_RGB() * b.basis;
   b.captured_energy = sigma.head(m).squaredNorm() / std::max(sigma.squaredNorm(), 1e-300);
   auto project = [&](const Spectrum& s) -> Spectrum { return (b.basis.transpose() * s.matrix()).array(); };

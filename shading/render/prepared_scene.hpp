@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "shading/render/renderer.hpp"
+#include "shading/render/rgb_lights.hpp"
 #include "shading/scene/scene.hpp"
-#include "shading/scene/spectral_grid.hpp"
+#include "spectral/spectral_grid.hpp"
 
 namespace specshade {
 

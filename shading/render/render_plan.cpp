@@ -4,6 +4,7 @@
 #include <optional>
 #include <sstream>
 #include <set>
+#include <variant>
 
 #include "shading/render/approximations.hpp"
 #include "shading/models/geometry.hpp"
@@ -161,7 +162,7 @@ RenderPlan plan_render(const Scene& scene, int threads) {
     return s;
   };
   for (FilterMask m : plan.background_masks) plan.products.push_back("C(background) · I(light 0)" + filters_text(m));
-  for (std::size_t i = 0; i < scene.objects.size(); ++i)  // C̄_max of the white highlights, eq. (4), (8)
+  for (std::size_t i = 0; i < scene.objects.size(); ++i)  // C̄_max of the white highlights, eq. (4), eq. (8)
     if (plan.objects[i].highlight && (scene.objects[i].model.kind == ModelKind::PhongWhiteHighlight ||
                                       scene.objects[i].model.kind == ModelKind::Translucent))
       for (FilterMask m : plan.objects[i].filter_masks) plan.products.push_back("E (white)" + filters_text(m));
@@ -202,7 +203,7 @@ RenderPlan plan_render(const Scene& scene, int threads) {
   return plan;
 }
 
-std::string explain_plan(const Scene& scene, const RenderPlan& plan, EvaluationPath path) {
+std::string explain_plan(const Scene& scene, const RenderPlan& plan, const RenderPath& path) {
   std::string s = text("plan for the ", to_string(path), " path, ", scene.width, " x ", scene.height, " pixels:\n");
   s += text("  pixels: ", plan.covered_pixels, " covered by an object, ", plan.pixels - plan.covered_pixels, " background only (no shading)\n");
   s += text("  visible chains along the rays: ", plan.chains.size(), "\n");
@@ -221,7 +222,7 @@ std::string explain_plan(const Scene& scene, const RenderPlan& plan, EvaluationP
     s += "\n";
     for (const std::string& why : o.skipped_lights) s += "    skipped " + why + "\n";
   }
-  if (path == EvaluationPath::Exact) {
+  if (std::holds_alternative<ExactPath>(path)) {
     s += text("  products of spectra integrated once (", plan.products.size(), "):\n");
     for (const std::string& p : plan.products) s += "    " + p + "\n";
   }

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "shading/render/renderer.hpp"
+#include "shading/render/render_paths.hpp"
 #include "shading/scene/scene.hpp"
 
 namespace specshade {
@@ -50,6 +50,6 @@ struct RenderPlan {
 RenderPlan plan_render(const Scene& scene, int threads = 0);
 
 // The plan as text for `--explain`: what is evaluated and what was skipped, and why.
-std::string explain_plan(const Scene& scene, const RenderPlan& plan, EvaluationPath path);
+std::string explain_plan(const Scene& scene, const RenderPlan& plan, const RenderPath& path);
 
 }  // namespace specshade

@@ -1,11 +1,8 @@
 #include "shading/render/renderer.hpp"
 
-#include <algorithm>
-#include <array>
 #include <chrono>
-#include <cmath>
+#include <variant>
 
-#include "shading/render/approximations.hpp"
 #include "shading/render/evaluation_paths.hpp"
 #include "shading/render/exact_terms.hpp"
 #include "shading/render/hero_band_sampler.hpp"
@@ -15,124 +12,203 @@
 #include "shading/render/ray_hits.hpp"
 #include "shading/render/render_plan.hpp"
 #include "shading/render/shade.hpp"
-#include "spectral/enum_names.hpp"
 #include "spectral/errors.hpp"
 
 namespace specshade {
 
 namespace {
 
-constexpr std::array kEvaluationPathNames{EnumName<EvaluationPath>{EvaluationPath::Spectral, "spectral"},
-                                          EnumName<EvaluationPath>{EvaluationPath::RGBShortcut, "rgb"},
-                                          EnumName<EvaluationPath>{EvaluationPath::Exact, "exact"}};
-constexpr std::array kRGBLightsNames{EnumName<RGBLights>{RGBLights::Actual, "actual"},
-                                     EnumName<RGBLights>{RGBLights::Main, "main"},
-                                     EnumName<RGBLights>{RGBLights::White, "white"}};
+using Clock = std::chrono::steady_clock;
 
-}  // namespace
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-EvaluationPath parse_evaluation_path(std::string_view name) {
-  return parse_enum(name, kEvaluationPathNames, "evaluation path");
+// What every path's render shares: the scene, its plan, the threads and when the render began.
+struct RenderContext {
+  const Scene& scene;
+  const RenderPlan& plan;
+  int threads;
+  Clock::time_point start;
+};
+
+// The image before shading: black, nothing covered.
+Render blank_render(const Scene& scene) {
+  const auto pixels = static_cast<std::size_t>(scene.width) * static_cast<std::size_t>(scene.height);
+  return {ImageRGB(scene.width, scene.height), std::vector<std::uint8_t>(pixels, 0), std::nullopt, 0, 0, 0};
 }
 
-std::string to_string(EvaluationPath path) { return enum_name(path, kEvaluationPathNames); }
+// The pixels of one path, for shade_pixels below: background(x, y) where the ray hits nothing,
+// pixel(x, y, hits, scratch) otherwise; Scratch is what a thread keeps from pixel to pixel.
 
-EvaluationPath automatic_path(const Scene& scene) {
-  return scene_approximations(scene, RGBLights::Actual).empty() ? EvaluationPath::RGBShortcut : EvaluationPath::Exact;
-}
+struct RGBPixels {
+  using Scratch = ShadeScratch<RGB>;
+  const PreparedScene& p;
+  const RenderPlan& plan;
+  Scratch scratch() const { return {}; }
+  RGB background(int, int) const { return p.background_rgb; }
+  RGB pixel(int, int, const std::vector<Hit>& hits, Scratch& scratch) const {
+    return shade(RGBShading{p}, p, plan, hits, 0, scratch);
+  }
+};
 
-RGBLights parse_rgb_lights(std::string_view name) { return parse_enum(name, kRGBLightsNames, "RGB light assumption"); }
+struct ExactPixels {
+  using Scratch = ShadeScratch<RGB>;
+  const PreparedScene& p;
+  const RenderPlan& plan;
+  const ExactTerms& exact;
+  Scratch scratch() const { return {}; }
+  RGB background(int, int) const { return exact.mask_terms(0).background; }
+  RGB pixel(int, int, const std::vector<Hit>& hits, Scratch& scratch) const {
+    return shade(ExactShading{exact, plan, &exact.mask_terms(0)}, p, plan, hits, 0, scratch);
+  }
+};
 
-std::string to_string(RGBLights lights) { return enum_name(lights, kRGBLightsNames); }
+// S(λ) on the grid of p, integrated; also stored per pixel when `spectrum` is not null.
+struct GridPixels {
+  using Scratch = ShadeScratch<Spectrum>;
+  const PreparedScene& p;
+  const RenderPlan& plan;
+  SpectralImage* spectrum;
+  Scratch scratch() const { return {}; }
+  RGB background(int x, int y) const {
+    if (spectrum) store(x, y, p.background_spectrum);
+    return p.background_rgb;
+  }
+  RGB pixel(int x, int y, const std::vector<Hit>& hits, Scratch& scratch) const {
+    Spectrum S = shade(SpectralShading{p}, p, plan, hits, 0, scratch);
+    make_finite(S);
+    const RGB rgb = p.grid.integrate(S);
+    if (spectrum) store(x, y, S);
+    return rgb;
+  }
+  void store(int x, int y, const Spectrum& S) const {
+    auto pixel = spectrum->spectrum(x, y);
+    for (Eigen::Index i = 0; i < S.size(); ++i) pixel[static_cast<std::size_t>(i)] = static_cast<float>(S(i));
+  }
+};
 
-namespace {
+struct HeroPixels {
+  using Scratch = HeroBandSampler;
+  const PreparedScene& p;
+  const RenderPlan& plan;
+  HeroSampling sampling;
+  int width;
+  Scratch scratch() const { return HeroBandSampler(p); }
+  RGB background(int, int) const { return p.background_rgb; }
+  RGB pixel(int x, int y, const std::vector<Hit>& hits, Scratch& hero) const {
+    const std::uint64_t pixel_index =
+        static_cast<std::uint64_t>(y) * static_cast<std::uint64_t>(width) + static_cast<std::uint64_t>(x);
+    Pcg32 rng(sampling.seed, pixel_index);  // one stream per pixel: independent of the threads
+    return hero.pixel(plan, hits, sampling.samples, rng);
+  }
+};
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
+struct BasisPixels {
+  using Scratch = ShadeScratch<Spectrum>;
+  const PreparedScene& p;
+  const RenderPlan& plan;
+  const LinearBasisScene& basis;
+  Scratch scratch() const { return {}; }
+  RGB background(int, int) const { return p.background_rgb; }
+  RGB pixel(int, int, const std::vector<Hit>& hits, Scratch& scratch) const {
+    Spectrum sigma = shade(LinearBasisShading{basis}, p, plan, hits, 0, scratch);
+    make_finite(sigma);
+    return (basis.to_CIE_RGB * sigma.matrix()).array();
+  }
+};
 
-}  // namespace
-
-Render render(const Scene& scene, const RenderOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  const RenderPlan plan = plan_render(scene, options.threads);
-  const bool spectral = options.path == EvaluationPath::Spectral;
-  const bool exact = options.path == EvaluationPath::Exact;
-  const SpectralSampling sampling = spectral ? options.sampling : SpectralSampling::Grid;
-  if (spectral && options.keep_spectrum && sampling != SpectralSampling::Grid)
-    throw InvalidArgument("a spectrum per pixel is kept only with grid sampling");
-  if (sampling == SpectralSampling::HeroWavelength && options.hero_samples < 1)
-    throw InvalidArgument("hero-wavelength sampling needs at least 1 sample per pixel");
-  // The exact path, hero wavelengths and the linear basis work on 1 nm over the scene's range;
-  // the exact path with every light's own spectrum.
-  const SpectralShape one_nm{scene.wavelengths.start_nm, scene.wavelengths.end_nm, 1.0};
-  const bool on_1nm = exact || sampling != SpectralSampling::Grid;
-  const SpectralGrid grid = on_1nm ? SpectralGrid(one_nm)
-                            : spectral && options.grid ? *options.grid
-                                                       : SpectralGrid(scene.wavelengths);
-  const PreparedScene p = prepare_scene(scene, grid, exact ? RGBLights::Actual : options.rgb_lights);
-  std::optional<ExactTerms> exact_terms;
-  if (exact) exact_terms.emplace(scene, p, plan, options.delta_E00_tolerance);
-  std::optional<LinearBasisScene> basis;
-  if (sampling == SpectralSampling::LinearBasis) basis.emplace(project_scene(p, options.basis_components));
-
-  Render out{ImageRGB(scene.width, scene.height),
-             std::vector<std::uint8_t>(static_cast<std::size_t>(scene.width) * static_cast<std::size_t>(scene.height), 0),
-             std::nullopt, 0, 0, exact_terms ? exact_terms->table_count() : 0};
-  if (spectral && options.keep_spectrum) out.spectrum.emplace(scene.width, scene.height, p.grid.wavelengths_nm());
-  out.setup_seconds = seconds_since(start);
-  const auto pixels_start = std::chrono::steady_clock::now();
-
-  auto render_rows = [&](int first_row, int step) {
+// Shades every pixel of `out` with one path's Pixels, rows spread over the threads; the set-up
+// time is what passed since the render began.
+template <class Pixels>
+void shade_pixels(const RenderContext& c, const Pixels& pixels, Render& out) {
+  out.setup_seconds = seconds_since(c.start);
+  const auto pixels_start = Clock::now();
+  const Scene& scene = c.scene;
+  run_on_threads(c.threads, [&](int first_row, int step) {
     std::vector<Hit> hits;
-    ShadeScratch<RGB> rgb_scratch;
-    ShadeScratch<Spectrum> spectrum_scratch;
-    std::optional<HeroBandSampler> hero;
-    if (sampling == SpectralSampling::HeroWavelength) hero.emplace(p);
+    typename Pixels::Scratch scratch = pixels.scratch();
     for (int y = first_row; y < scene.height; y += step) {
       for (int x = 0; x < scene.width; ++x) {
-        const Eigen::Vector2d c = pixel_centre(scene, x, y);
-        hits_along(scene, c.x(), c.y(), hits);
-        RGB rgb;
-        if (hits.empty()) {
-          rgb = exact ? exact_terms->mask_terms(0).background : p.background_rgb;
-          if (out.spectrum) {
-            auto pixel = out.spectrum->spectrum(x, y);
-            for (Eigen::Index i = 0; i < p.background_spectrum.size(); ++i)
-              pixel[static_cast<std::size_t>(i)] = static_cast<float>(p.background_spectrum(i));
-          }
-        } else if (exact) {
-          rgb = shade(ExactPath{*exact_terms, plan, &exact_terms->mask_terms(0)}, p, plan, hits, 0, rgb_scratch);
-        } else if (!spectral) {
-          rgb = shade(RGBPath{p}, p, plan, hits, 0, rgb_scratch);
-        } else if (hero) {
-          const std::uint64_t pixel_index = static_cast<std::uint64_t>(y) * static_cast<std::uint64_t>(scene.width) +
-                                            static_cast<std::uint64_t>(x);
-          Pcg32 rng(options.seed, pixel_index);  // one stream per pixel: independent of the threads
-          rgb = hero->pixel(plan, hits, options.hero_samples, rng);
-        } else if (basis) {
-          Spectrum sigma = shade(LinearBasisPath{*basis}, p, plan, hits, 0, spectrum_scratch);
-          make_finite(sigma);
-          rgb = (basis->to_CIE_RGB * sigma.matrix()).array();
-        } else {
-          Spectrum S = shade(SpectralPath{p}, p, plan, hits, 0, spectrum_scratch);
-          make_finite(S);
-          rgb = p.grid.integrate(S);
-          if (out.spectrum) {
-            auto pixel = out.spectrum->spectrum(x, y);
-            for (Eigen::Index i = 0; i < S.size(); ++i) pixel[static_cast<std::size_t>(i)] = static_cast<float>(S(i));
-          }
-        }
+        const Eigen::Vector2d centre = pixel_centre(scene, x, y);
+        hits_along(scene, centre.x(), centre.y(), hits);
+        RGB rgb = hits.empty() ? pixels.background(x, y) : pixels.pixel(x, y, hits, scratch);
         make_finite(rgb);
         out.cie_rgb.at(x, y) = rgb.cast<float>();
         out.coverage[static_cast<std::size_t>(y) * static_cast<std::size_t>(scene.width) + static_cast<std::size_t>(x)] =
             hits.empty() ? 0 : 1;
       }
     }
-  };
-  run_on_threads(options.threads, render_rows);
+  });
   out.pixel_seconds = seconds_since(pixels_start);
+}
+
+// The exact path, hero wavelengths and the linear basis work on 1 nm over the scene's range.
+SpectralGrid one_nm_grid(const Scene& scene) {
+  return SpectralGrid(SpectralShape{scene.wavelengths.start_nm, scene.wavelengths.end_nm, 1.0});
+}
+
+Render render_on(const RenderContext& c, const RGBPath& path) {
+  const PreparedScene p = prepare_scene(c.scene, SpectralGrid(c.scene.wavelengths), path.lights);
+  Render out = blank_render(c.scene);
+  shade_pixels(c, RGBPixels{p, c.plan}, out);
   return out;
+}
+
+// With every light's own spectrum.
+Render render_on(const RenderContext& c, const ExactPath& path) {
+  const PreparedScene p = prepare_scene(c.scene, one_nm_grid(c.scene), RGBLights::Actual);
+  const ExactTerms exact(c.scene, p, c.plan, path.tolerance_delta_E00);
+  Render out = blank_render(c.scene);
+  out.fresnel_tables = exact.table_count();
+  shade_pixels(c, ExactPixels{p, c.plan, exact}, out);
+  return out;
+}
+
+Render render_on(const RenderContext& c, const GridSampling& sampling, bool keep_spectrum) {
+  const PreparedScene p =
+      prepare_scene(c.scene, sampling.grid ? *sampling.grid : SpectralGrid(c.scene.wavelengths), RGBLights::Actual);
+  Render out = blank_render(c.scene);
+  if (keep_spectrum) out.spectrum.emplace(c.scene.width, c.scene.height, p.grid.wavelengths_nm());
+  shade_pixels(c, GridPixels{p, c.plan, out.spectrum ? &*out.spectrum : nullptr}, out);
+  return out;
+}
+
+Render render_on(const RenderContext& c, const HeroSampling& sampling) {
+  if (sampling.samples < 1) throw InvalidArgument("hero-wavelength sampling needs at least 1 sample per pixel");
+  const PreparedScene p = prepare_scene(c.scene, one_nm_grid(c.scene), RGBLights::Actual);
+  Render out = blank_render(c.scene);
+  shade_pixels(c, HeroPixels{p, c.plan, sampling, c.scene.width}, out);
+  return out;
+}
+
+Render render_on(const RenderContext& c, const BasisSampling& sampling) {
+  const PreparedScene p = prepare_scene(c.scene, one_nm_grid(c.scene), RGBLights::Actual);
+  const LinearBasisScene basis = project_scene(p, sampling.components);
+  Render out = blank_render(c.scene);
+  shade_pixels(c, BasisPixels{p, c.plan, basis}, out);
+  return out;
+}
+
+// The visitor of a variant from one lambda per alternative.
+template <class... Lambdas>
+struct Overloaded : Lambdas... {
+  using Lambdas::operator()...;
+};
+
+Render render_on(const RenderContext& c, const SpectralPath& path) {
+  if (path.keep_spectrum && !std::holds_alternative<GridSampling>(path.sampling))
+    throw InvalidArgument("a spectrum per pixel is kept only with grid sampling");
+  return std::visit(Overloaded{[&](const GridSampling& grid) -> Render { return render_on(c, grid, path.keep_spectrum); },
+                               [&](const auto& sampling) -> Render { return render_on(c, sampling); }},
+                    path.sampling);
+}
+
+}  // namespace
+
+Render render(const Scene& scene, const RenderOptions& options) {
+  const auto start = Clock::now();
+  const RenderPlan plan = plan_render(scene, options.threads);
+  const RenderContext context{scene, plan, options.threads, start};
+  return std::visit([&context](const auto& path) { return render_on(context, path); }, options.path);
 }
 
 }  // namespace specshade

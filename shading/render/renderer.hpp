@@ -1,5 +1,5 @@
 #pragma once
-// Renders a Scene on one of three evaluation paths (PAPER.md §2, eq. (1) → (2)):
+// Renders a Scene on one of three evaluation paths (PAPER.md §2, eq. (1) → eq. (2)):
 // - Spectral: S(λ) per pixel from the models on spectra (Fresnel per wavelength for metals),
 //   then integrated against r̄ḡb̄ — the brute force, on the scene's wavelength grid;
 // - RGB: the paper's shortcut — C_0 and C_s integrated once per object and light, the
@@ -22,63 +22,18 @@
 // frontally by the main light: S = C_bg(λ) I_main(λ).
 
 #include <cstdint>
-#include <memory>
 #include <optional>
-#include <string>
-#include <string_view>
 #include <vector>
 
 #include "image/image.hpp"
+#include "shading/render/render_paths.hpp"
 #include "shading/scene/scene.hpp"
 
 namespace specshade {
 
-enum class EvaluationPath { Spectral, RGBShortcut, Exact };
-
-// Which light spectra the RGB path integrates C_0 and C_s with (the spectral path always uses
-// every light's own spectrum):
-// - Actual: each light's own spectrum — eq. (2) is then exact for one-light models;
-// - Main: every light and the ambient take the main light's spectrum (I_e = a_e I_w,
-//   I_a = d I_w with I_w the main light: the paper's assumptions 1 and 2);
-// - White: every light is white, the equal-energy E (the paper's white-light assumption:
-//   C_s white, C_0 the object's colour under E).
-enum class RGBLights { Actual, Main, White };
-RGBLights parse_rgb_lights(std::string_view name);  // "actual", "main", "white"
-std::string to_string(RGBLights lights);
-
-// "spectral" / "rgb" / "exact". Throws InvalidArgument.
-EvaluationPath parse_evaluation_path(std::string_view name);
-std::string to_string(EvaluationPath path);
-
-// `--path auto`: RGB where it is provably exact for the scene (scene_approximations with
-// every light's own spectrum is empty), the exact path otherwise.
-EvaluationPath automatic_path(const Scene& scene);
-
-class SpectralGrid;
-
-// How the spectral path samples S(λ) (issue 5: run time against error):
-// - Grid: every pixel on one point rule — the scene's uniform wavelengths (brute force), or
-//   RenderOptions::grid (Gaussian quadrature, ASTM E2022 weights, another interval);
-// - HeroWavelength: Monte Carlo over the 1 nm grid, per pixel M samples of one uniformly drawn
-//   hero wavelength and three companions spaced N/4 bands apart (Wilkie et al. 2014; pbrt-v4,
-//   Mitsuba 3) — unbiased for the 1 nm sum;
-// - LinearBasis: every spectrum as m coefficients on an orthonormal basis from the scene's
-//   own 1 nm products (Peercy 1993): products with a transmission are m × m matrices,
-//   metals' F(λ, θ) I_e(λ) is projected per pixel.
-enum class SpectralSampling { Grid, HeroWavelength, LinearBasis };
-
 struct RenderOptions {
-  EvaluationPath path = EvaluationPath::Spectral;
-  RGBLights rgb_lights = RGBLights::Actual;  // RGB path only
-  bool keep_spectrum = false;  // spectral path: also return S̄(λ) per pixel
-  int threads = 0;             // 0: std::thread::hardware_concurrency()
-  double delta_E00_tolerance = 1e-3;  // exact path: against the 1 nm spectral path
-  // Spectral path only:
-  SpectralSampling sampling = SpectralSampling::Grid;
-  std::shared_ptr<const SpectralGrid> grid{};  // Grid: this rule instead of scene.wavelengths
-  int hero_samples = 4;                      // HeroWavelength: M
-  std::uint64_t seed = 1;                    // HeroWavelength: PCG32 seed, one stream per pixel
-  int basis_components = 8;                  // LinearBasis: m
+  RenderPath path = SpectralPath{};  // the path and the options only it reads
+  int threads = 0;                   // 0: std::thread::hardware_concurrency()
 };
 
 struct Render {
@@ -91,7 +46,8 @@ struct Render {
 };
 
 // Throws InvalidArgument for a scene the renderer cannot evaluate (a light or ambient of zero
-// luminance, a conductor Fresnel term without n, k).
+// luminance, a conductor Fresnel term without n, k) and for path options it cannot honour (a
+// spectrum kept without grid sampling, fewer than 1 hero sample per pixel).
 Render render(const Scene& scene, const RenderOptions& options);
 
 }  // namespace specshade

@@ -32,10 +32,10 @@ struct Plane {
 using Shape = std::variant<Sphere, Plane>;
 
 enum class ModelKind {
-  Phong,               // eq. (1)/(2)
-  PhongWhiteHighlight, // eq. (3)/(4)
-  Translucent,         // eq. (7)/(8) with Kay's eq. (6)
-  MetalMicrofacet,     // eq. (9)/(10) spectral, (11)/(12) RGB
+  Phong,               // eq. (1), eq. (2)
+  PhongWhiteHighlight, // eq. (3), eq. (4)
+  Translucent,         // eq. (7), eq. (8) with Kay's eq. (6)
+  MetalMicrofacet,     // eq. (9), eq. (10) spectral, eq. (11), eq. (12) RGB
   MetalHalfVector,     // eq. (15)
   MetalMirror,         // eq. (16)
 };
@@ -44,7 +44,7 @@ struct MetalParameters {
   double d = 0.1;                                        // ambient coefficient (assumption 1)
   std::vector<BeckmannLobe> lobes;                        // eq. (13) lobes for every light ...
   std::vector<std::vector<BeckmannLobe>> lobes_per_light; // ... or per light (main, secondary)
-  std::vector<std::vector<CosineLobe>> cosine_lobes_per_light;  // eq. (15)/(16): (a, n) per light
+  std::vector<std::vector<CosineLobe>> cosine_lobes_per_light;  // eq. (15), eq. (16): (a, n) per light
   FresnelModel fresnel = FresnelModel::NormalIncidence;   // spectral path; RGB uses F(λ, 0)
   bool normalised = true;                                 // eq. (12) (no 1/π) rather than (11)
 };

@@ -3,21 +3,24 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <initializer_list>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
-#include <unordered_map>
 
+#include "image/image.hpp"
 #include "shading/models/metal_ior.hpp"
+#include "shading/scene/json_locations.hpp"
+#include "shading/scene/scene_limits.hpp"
 #include "spectral/datasets.hpp"
 #include "spectral/errors.hpp"
 #include "spectral/illuminants.hpp"
 #include "spectral/reflectance_range.hpp"
 #include "spectral/sample_sets.hpp"
+#include "spectral/spectral_grid.hpp"
 #include "spectral/io/spectral_file.hpp"
+#include "spectral/io/text_input.hpp"
 
 namespace specshade {
 
@@ -25,162 +28,13 @@ namespace {
 
 using Json = nlohmann::json;
 
-constexpr int kMaxImageSide = 16384;
-constexpr long long kMaxImagePixels = 1LL << 26;
 constexpr int kMinLevels = 2, kMaxLevels = 65536;
-constexpr std::size_t kMaxBands = 512;
 constexpr double kMaxExponent = 1e6;
-constexpr int kMaxDepth = 64;  // the format nests 7 levels; deeper is not a scene
 
-// ---------------------------------------------------------------------------------------
-// Where a value is: its JSON path, and the line it starts on.
-
-// The path of a value: for messages ("objects[1].model.n") and, as an RFC 6901 JSON pointer
-// ("/objects/1/model/n"), the key of the line table. The root has empty paths.
-struct JsonPath {
-  std::string display;
-  std::string pointer;
-
-  JsonPath key(std::string_view k) const {
-    std::string escaped;
-    for (const char c : k) escaped += c == '~' ? std::string("~0") : c == '/' ? std::string("~1") : std::string(1, c);
-    return {display.empty() ? std::string(k) : display + "." + std::string(k), pointer + "/" + escaped};
-  }
-  JsonPath index(std::size_t i) const { return {display + "[" + std::to_string(i) + "]", pointer + "/" + std::to_string(i)}; }
-  bool is_root() const { return pointer.empty(); }
-};
-
-// "in objects[0]" / "at the top level", for messages about an object's keys.
-std::string where(const JsonPath& object) { return object.is_root() ? "at the top level" : "in " + object.display; }
-
-bool is_json_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
-
-std::string_view without_bom(std::string_view text) {
-  return text.starts_with("\xEF\xBB\xBF") ? text.substr(3) : text;
-}
-
-// The line (1-based) of the character at index in text.
-std::size_t line_at(std::string_view text, std::size_t index) {
-  index = std::min(index, text.size());
-  return 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(index), '\n'));
-}
-
-// The line of every value and of every key of a text nlohmann's strict parser has accepted
-// (so the scan need not re-validate), by JSON pointer. It also rejects what that parser
-// accepts silently: a key given twice in one object (the parser keeps the last).
-class LineTable {
- public:
-  LineTable(std::string_view text, const std::string& source) : text_(text), source_(source) {
-    if (text_.starts_with("\xEF\xBB\xBF")) at_ = 3;
-    value(JsonPath{}, 0);
-  }
-
-  std::size_t value_line(const JsonPath& p) const { return lookup(values_, p); }
-  std::size_t key_line(const JsonPath& p) const { return lookup(keys_, p); }  // the key naming p
-
- private:
-  static std::size_t lookup(const std::unordered_map<std::string, std::size_t>& lines, const JsonPath& p) {
-    const auto it = lines.find(p.pointer);
-    return it == lines.end() ? 0 : it->second;
-  }
-
-  bool more() const { return at_ < text_.size(); }
-  char peek() const { return more() ? text_[at_] : '\0'; }
-  void advance() {
-    if (more() && text_[at_] == '\n') ++line_;
-    ++at_;
-  }
-  void skip_space() {
-    while (more() && is_json_space(text_[at_])) advance();
-  }
-
-  // A string token (at its opening quote), decoded only when it has escapes.
-  std::string string_token() {
-    const std::size_t start = at_;
-    advance();
-    bool escaped = false;
-    while (more() && text_[at_] != '"') {
-      if (text_[at_] == '\\') {
-        escaped = true;
-        advance();
-      }
-      advance();
-    }
-    advance();
-    const std::string_view token = text_.substr(start, at_ - start);
-    if (!escaped) return std::string(token.substr(1, token.size() - 2));
-    return Json::parse(token).get<std::string>();
-  }
-
-  void value(const JsonPath& path, int depth) {
-    skip_space();
-    values_[path.pointer] = line_;
-    const char c = peek();
-    if (c == '{' || c == '[') {
-      if (depth >= kMaxDepth)
-        throw ParseError(source_, line_, "malformed scene: nested deeper than " + std::to_string(kMaxDepth) + " levels");
-      advance();
-      skip_space();
-      const char close = c == '{' ? '}' : ']';
-      for (std::size_t i = 0; more() && peek() != close; ++i) {
-        JsonPath child;
-        if (c == '{') {
-          const std::size_t key_line = line_;
-          const std::string key = string_token();
-          child = path.key(key);
-          if (!keys_.emplace(child.pointer, key_line).second)
-            throw ParseError(source_, key_line, "duplicate key \"" + key + "\" " + where(path));
-          skip_space();
-          advance();  // ':'
-        } else {
-          child = path.index(i);
-        }
-        value(child, depth + 1);
-        skip_space();
-        if (peek() == ',') advance();
-        skip_space();
-      }
-      advance();  // the closing bracket
-    } else if (c == '"') {
-      string_token();
-    } else {
-      while (more() && !is_json_space(peek()) && peek() != ',' && peek() != ']' && peek() != '}') advance();
-    }
-  }
-
-  std::string_view text_;
-  const std::string& source_;
-  std::size_t at_ = 0;
-  std::size_t line_ = 1;
-  std::unordered_map<std::string, std::size_t> values_, keys_;
-};
-
-// nlohmann's message without its "[json.exception.parse_error.101] parse error at line 3,
-// column 1: " prefix (the position is reported as the ParseError's line).
-std::string json_error_detail(const std::string& what) {
-  std::string detail = what;
-  if (const auto bracket = detail.find("] "); detail.starts_with("[json.exception.") && bracket != std::string::npos)
-    detail.erase(0, bracket + 2);
-  if (detail.starts_with("parse error"))
-    if (const auto colon = detail.find(": "); colon != std::string::npos) detail.erase(0, colon + 2);
-  return detail;
-}
-
-// The ParseError for text that nlohmann's parser rejects at byte (1-based, its index of the
-// character that failed; past the end for an unexpected end of input).
-ParseError malformed_json(std::string_view text, const std::string& source, std::size_t byte, const std::string& what) {
-  const std::string detail = json_error_detail(what);
-  std::size_t index = byte == 0 ? 0 : byte - 1;
-  if (index >= text.size()) {
-    // End of input: report the last line with content.
-    std::size_t last = text.size();
-    while (last > 0 && is_json_space(text[last - 1])) --last;
-    return ParseError(source, line_at(text, last == 0 ? 0 : last - 1), "malformed JSON: " + detail);
-  }
-  const std::size_t line_start = text.rfind('\n', index == 0 ? 0 : index - 1);
-  const std::size_t column = line_start == std::string_view::npos || index == 0 ? index + 1 : index - line_start;
-  return ParseError(source, line_at(text, index), "malformed JSON at column " + std::to_string(column) + ": " + detail);
-}
+using json_locations::is_json_space;
+using json_locations::JsonPath;
+using json_locations::LineTable;
+using json_locations::where;
 
 // A value as the messages quote it: scalars as written, short arrays and objects too.
 std::string found(const Json& j) {
@@ -440,9 +294,9 @@ class SceneReader {
     if (const auto v = member(at, "height")) scene_.height = integer(*v, 1, kMaxImageSide);
     if (const auto v = member(at, "levels")) scene_.levels = integer(*v, kMinLevels, kMaxLevels);
     const long long pixels = static_cast<long long>(scene_.width) * scene_.height;
-    if (pixels > kMaxImagePixels)
+    if (pixels > static_cast<long long>(kMaxScenePixels))
       fail(at, "width * height = " + std::to_string(pixels) + " pixels; at most 2^26 = " +
-                   std::to_string(kMaxImagePixels) + " are allowed");
+                   std::to_string(kMaxScenePixels) + " are allowed");
   }
 
   void read_camera(const Node& at) {
@@ -608,7 +462,7 @@ class SceneReader {
     return lobes;
   }
 
-  // eq. (15)/(16) lobes: [{"a": a, "n": n}, ...].
+  // eq. (15), eq. (16) lobes: [{"a": a, "n": n}, ...].
   std::vector<CosineLobe> read_cosine_lobes(const Node& at) const {
     if (!at.json.is_array()) fail_expected(at, "an array of lobes");
     if (at.json.empty()) fail(at, "expected at least one lobe, found []");
@@ -640,14 +494,14 @@ class SceneReader {
     const std::string of_type = " of type \"" + type + "\"";
     Model model;
     if (type == "phong" || type == "phong-white") {
-      // eq. (1)/(2) and eq. (3)/(4).
+      // eq. (1), eq. (2) and eq. (3), eq. (4).
       model.kind = type == "phong" ? ModelKind::Phong : ModelKind::PhongWhiteHighlight;
       expect_keys(at, {"type", "d", "W", "n"}, of_type);
       if (const auto v = member(at, "d")) model.phong.d = number(*v, kUnitInterval);
       if (const auto v = member(at, "W")) model.phong.W = number(*v, kUnitInterval);
       if (const auto v = member(at, "n")) model.phong.n = number(*v, kExponent);
     } else if (type == "translucent") {
-      // eq. (7)/(8) with Kay's eq. (6).
+      // eq. (7), eq. (8) with Kay's eq. (6).
       model.kind = ModelKind::Translucent;
       expect_keys(at, {"type", "d", "w", "n", "t_h", "t_p", "filter"}, of_type);
       auto& p = model.translucency;
@@ -658,7 +512,7 @@ class SceneReader {
       if (const auto v = member(at, "t_p")) p.t_p = number(*v, kNonNegative);
       if (const auto v = member(at, "filter")) p.filter = boolean(*v);
     } else if (type == "metal") {
-      // eq. (9)-(12), facets of eq. (13).
+      // eq. (9), eq. (10), eq. (11), eq. (12), facets of eq. (13).
       model.kind = ModelKind::MetalMicrofacet;
       expect_keys(at, {"type", "d", "lobes", "lobes_per_light", "fresnel", "normalised"}, of_type);
       auto& p = model.metal;
@@ -733,36 +587,23 @@ class SceneReader {
 }  // namespace
 
 Scene read_scene_json(std::string_view text, const std::string& source_name, const std::string& base_directory) {
-  const std::string_view body = without_bom(text);
+  const std::string_view body = without_utf8_bom(text);
   if (std::all_of(body.begin(), body.end(), is_json_space))
     throw ParseError(source_name, 0, "empty file; expected a JSON object");
   Json root;
   try {
     root = Json::parse(text.begin(), text.end());  // strict: no comments, nothing after the value
   } catch (const Json::parse_error& e) {
-    throw malformed_json(text, source_name, e.byte, e.what());
-  } catch (const Json::exception& e) {
-    // A number out of double range (out_of_range.406 "number overflow parsing '1e400'"):
-    // no position, so find the number in the text.
-    const std::string what = e.what();
-    std::size_t line = 0;
-    const auto open = what.find('\''), close = what.rfind('\'');
-    if (open != std::string::npos && close > open)
-      if (const auto at = text.find(std::string_view(what).substr(open + 1, close - open - 1)); at != std::string_view::npos)
-        line = line_at(text, at);
-    throw ParseError(source_name, line, "malformed JSON: " + json_error_detail(what));
+    throw json_locations::malformed_json(text, source_name, e.byte, e.what());
+  } catch (const Json::exception& e) {  // a number out of double range: no position
+    throw json_locations::unlocated_json_error(text, source_name, e.what());
   }
   const LineTable lines(text, source_name);
   return SceneReader(root, lines, source_name, base_directory).read();
 }
 
 Scene read_scene_file(const std::string& path) {
-  std::error_code ec;
-  std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path, ec)) throw ParseError(path, 0, "cannot open file for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return read_scene_json(text.str(), path, std::filesystem::path(path).parent_path().string());
+  return read_scene_json(read_text_file(path), path, std::filesystem::path(path).parent_path().string());
 }
 
 }  // namespace specshade

@@ -40,7 +40,7 @@ double HeroWavelengthSampler::pdf(double wavelength_nm) const {
   return kVisibleB * sech * sech / (tanh_end_ - tanh_start_);
 }
 
-WavelengthRule hero_wavelength_rule(const HeroWavelengthSampler& sampler, Pcg32& rng, std::size_t samples) {
+TristimulusWeights hero_wavelength_rule(const HeroWavelengthSampler& sampler, Pcg32& rng, std::size_t samples) {
   if (samples < 1) throw InvalidArgument("hero_wavelength_rule: at least one sample");
   const std::size_t C = sampler.wavelengths_per_sample();
   const std::size_t n = C * samples;
@@ -61,18 +61,19 @@ WavelengthRule hero_wavelength_rule(const HeroWavelengthSampler& sampler, Pcg32&
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return wavelengths[a] < wavelengths[b]; });
-  WavelengthRule rule;
+  TristimulusWeights rule;
   rule.name = "hero x" + std::to_string(samples) + " (" + std::to_string(n) + " wavelengths)";
   rule.wavelengths_nm.resize(n);
-  rule.weights.resize(3, static_cast<Eigen::Index>(n));
+  rule.matrix.resize(3, static_cast<Eigen::Index>(n));
   for (std::size_t i = 0; i < n; ++i) {
     rule.wavelengths_nm[i] = wavelengths[order[i]];
-    rule.weights.col(static_cast<Eigen::Index>(i)) = W.col(static_cast<Eigen::Index>(order[i]));
+    rule.matrix.col(static_cast<Eigen::Index>(i)) = W.col(static_cast<Eigen::Index>(order[i]));
   }
+  rule.shape = spanning_shape(rule.wavelengths_nm);
   return rule;
 }
 
-WavelengthRule hero_wavelength_rule(const HeroWavelengthSampler& sampler, std::uint64_t seed, std::size_t samples) {
+TristimulusWeights hero_wavelength_rule(const HeroWavelengthSampler& sampler, std::uint64_t seed, std::size_t samples) {
   Pcg32 rng(seed);
   return hero_wavelength_rule(sampler, rng, samples);
 }

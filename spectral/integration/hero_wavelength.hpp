@@ -112,12 +112,12 @@ class HeroWavelengthSampler {
   std::vector<double> table_;  // normalised c̄ at start, start + 1, ..., end nm: 3 values each
 };
 
-// The same estimate as a random WavelengthRule: the C·M wavelengths drawn by `samples` hero
+// The same estimate as a random rule (tristimulus_weights.hpp): the C·M wavelengths drawn by `samples` hero
 // samples from rng (the draws of estimate()) with weights c̄(λ) / (p(λ) C M), sorted by
 // wavelength, so that integrate(rule, S at the nodes) == estimate(rng, samples, S) up to
 // rounding. samples >= 1.
-WavelengthRule hero_wavelength_rule(const HeroWavelengthSampler& sampler, Pcg32& rng, std::size_t samples);
+TristimulusWeights hero_wavelength_rule(const HeroWavelengthSampler& sampler, Pcg32& rng, std::size_t samples);
 // With a fresh Pcg32(seed): deterministic for a seed.
-WavelengthRule hero_wavelength_rule(const HeroWavelengthSampler& sampler, std::uint64_t seed, std::size_t samples);
+TristimulusWeights hero_wavelength_rule(const HeroWavelengthSampler& sampler, std::uint64_t seed, std::size_t samples);
 
 }  // namespace specshade

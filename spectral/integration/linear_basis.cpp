@@ -2,6 +2,7 @@
 
 #include <Eigen/SVD>
 #include <string>
+#include <utility>
 
 #include "spectral/errors.hpp"
 #include "spectral/integration/wavelength_rule.hpp"
@@ -17,6 +18,11 @@ void check_spectrum(const LinearBasis& basis, Eigen::Index rows, const char* who
 }
 
 }  // namespace
+
+LeftSingularVectors left_singular_vectors(const Eigen::MatrixXd& A, bool full_u) {
+  const Eigen::BDCSVD<Eigen::MatrixXd> svd(A, full_u ? Eigen::ComputeFullU : Eigen::ComputeThinU);
+  return {svd.matrixU(), svd.singularValues()};
+}
 
 LinearBasis linear_basis(const Eigen::Ref<const Eigen::MatrixXd>& training_on_shape, const SpectralShape& shape,
                          std::size_t m) {
@@ -38,11 +44,11 @@ LinearBasis linear_basis(const Eigen::Ref<const Eigen::MatrixXd>& training_on_sh
   }
   // Full U (the orthonormal complement continues the basis) only when m exceeds the spectra.
   const bool full = static_cast<Eigen::Index>(m) > A.cols();
-  const Eigen::BDCSVD<Eigen::MatrixXd> svd(A, full ? Eigen::ComputeFullU : Eigen::ComputeThinU);
+  LeftSingularVectors svd = left_singular_vectors(A, full);
   LinearBasis basis;
   basis.shape = shape;
-  basis.vectors = svd.matrixU().leftCols(static_cast<Eigen::Index>(m));
-  basis.singular_values = svd.singularValues();
+  basis.vectors = svd.vectors.leftCols(static_cast<Eigen::Index>(m));
+  basis.singular_values = std::move(svd.singular_values);
   for (Eigen::Index i = 0; i < basis.vectors.cols(); ++i)
     if (basis.vectors.col(i).sum() < 0.0) basis.vectors.col(i) *= -1.0;
   return basis;
@@ -75,9 +81,9 @@ Eigen::MatrixXd product_matrix(const LinearBasis& basis, const Eigen::Ref<const 
 Eigen::Matrix<double, 3, Eigen::Dynamic> tristimulus_matrix(const LinearBasis& basis,
                                                             const MultiSpectralDistributions& cmfs,
                                                             const Eigen::RowVector3d& luminance_row) {
-  const WavelengthRule rule =
+  const TristimulusWeights rule =
       brute_force_rule(cmfs, luminance_row, basis.shape.start_nm, basis.shape.end_nm, basis.shape.interval_nm);
-  return rule.weights * basis.vectors;
+  return rule.matrix * basis.vectors;
 }
 
 }  // namespace specshade

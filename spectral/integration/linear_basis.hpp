@@ -28,6 +28,15 @@ struct LinearBasis {
   Eigen::VectorXd singular_values;  // of the normalised training matrix (min(bands, spectra) values)
 };
 
+// The left singular vectors of A (rows x min(rows, cols); rows x rows with full_u) and its
+// min(rows, cols) singular values in decreasing order. The one SVD of the library (Eigen's
+// BDCSVD, instantiated in linear_basis.cpp only: it is slow to compile).
+struct LeftSingularVectors {
+  Eigen::MatrixXd vectors;
+  Eigen::VectorXd singular_values;
+};
+LeftSingularVectors left_singular_vectors(const Eigen::MatrixXd& A, bool full_u);
+
 // Basis of m vectors from training spectra given on shape (one column each, bands rows).
 // Needs 1 <= m <= bands, finite values, no all-zero column. Throws InvalidArgument.
 LinearBasis linear_basis(const Eigen::Ref<const Eigen::MatrixXd>& training_on_shape, const SpectralShape& shape,

@@ -46,43 +46,19 @@ std::vector<double> wavelengths_1nm(double start_nm, double end_nm) {
   return SpectralShape{std::round(start_nm), std::round(end_nm), 1.0}.wavelengths_nm();
 }
 
-// Scales W so that l · W · 1 = 1 (the white of the rule: E, or R ≡ 1 when the illuminant is in W).
-Eigen::Matrix3Xd normalised(Eigen::Matrix3Xd W, const Eigen::RowVector3d& luminance_row, const std::string& who) {
-  const double white = luminance_row * W.rowwise().sum();
-  if (!std::isfinite(white) || !(white > 0.0))
-    throw InvalidArgument(who + ": the white has luminance " + std::to_string(white) +
-                          " (not positive: range outside the colour-matching functions?)");
-  W /= white;
-  return W;
-}
-
-// CMF values at the nodes (nodes x 3): the table's rows when every node is one of its
-// wavelengths (what any interpolation returns there, at a fraction of the cost of building the
-// interpolation matrix), else resampled with the table's interpolation and extrapolation.
-Eigen::MatrixXd cmfs_at(const MultiSpectralDistributions& cmfs, const std::vector<double>& nodes) {
-  const auto& w = cmfs.wavelengths_nm();
-  Eigen::MatrixXd values(static_cast<Eigen::Index>(nodes.size()), cmfs.values().cols());
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    const auto it = std::lower_bound(w.begin(), w.end(), nodes[i]);
-    if (it == w.end() || *it != nodes[i]) return cmfs.resampled(nodes).values();
-    values.row(static_cast<Eigen::Index>(i)) = cmfs.values().row(it - w.begin());
-  }
-  return values;
-}
-
 }  // namespace
 
-Eigen::Vector3d integrate(const WavelengthRule& rule, std::span<const double> values_at_nodes) {
+Eigen::Vector3d integrate(const TristimulusWeights& rule, std::span<const double> values_at_nodes) {
   if (values_at_nodes.size() != rule.wavelengths_nm.size() ||
-      static_cast<std::size_t>(rule.weights.cols()) != rule.wavelengths_nm.size())
+      static_cast<std::size_t>(rule.matrix.cols()) != rule.wavelengths_nm.size())
     throw InvalidArgument("integrate '" + rule.name + "': " + std::to_string(values_at_nodes.size()) + " values for " +
                           std::to_string(rule.wavelengths_nm.size()) + " nodes (" +
-                          std::to_string(rule.weights.cols()) + " weight columns)");
+                          std::to_string(rule.matrix.cols()) + " weight columns)");
   const Eigen::Map<const Eigen::VectorXd> v(values_at_nodes.data(), static_cast<Eigen::Index>(values_at_nodes.size()));
-  return rule.weights * v;
+  return rule.matrix * v;
 }
 
-Eigen::Vector3d integrate(const WavelengthRule& rule, const SpectralDistribution& spectrum) {
+Eigen::Vector3d integrate(const TristimulusWeights& rule, const SpectralDistribution& spectrum) {
   return integrate(rule, spectrum.sample(rule.wavelengths_nm));
 }
 
@@ -91,23 +67,19 @@ Eigen::MatrixXd cmfs_1nm(const MultiSpectralDistributions& cmfs, double start_nm
   return cmfs_at(cmfs, wavelengths_1nm(start_nm, end_nm));
 }
 
-WavelengthRule brute_force_rule(const MultiSpectralDistributions& cmfs, const Eigen::RowVector3d& luminance_row,
+TristimulusWeights brute_force_rule(const MultiSpectralDistributions& cmfs, const Eigen::RowVector3d& luminance_row,
                                 double start_nm, double end_nm, double interval_nm) {
   const std::string who = "brute_force_rule";
   check_cmfs(cmfs, luminance_row, who);
   check_range(start_nm, end_nm, who);
   const SpectralShape shape{start_nm, end_nm, interval_nm};
-  shape.validate();
-  WavelengthRule rule;
-  rule.name = "brute force " + format_nm(interval_nm) + " nm";
-  rule.wavelengths_nm = shape.wavelengths_nm();
-  // CIE 015:2018 eq. 7.1-7.3 as a sum: X = k Σ S(λ) x̄(λ) Δλ.
-  const Eigen::Matrix3Xd W = cmfs_at(cmfs, rule.wavelengths_nm).transpose() * interval_nm;
-  rule.weights = normalised(W, luminance_row, who);
+  TristimulusWeights rule =
+      point_sampling_weights(cmfs, nullptr, shape, "brute force " + format_nm(interval_nm) + " nm");
+  normalise(rule, luminance_row, 1.0);
   return rule;
 }
 
-WavelengthRule astm_e2022_rule(const MultiSpectralDistributions& cmfs, const Eigen::RowVector3d& luminance_row,
+TristimulusWeights astm_e2022_rule(const MultiSpectralDistributions& cmfs, const Eigen::RowVector3d& luminance_row,
                                double start_nm, double end_nm, double interval_nm,
                                const SpectralDistribution* illuminant) {
   const std::string who = "astm_e2022_rule";
@@ -120,33 +92,30 @@ WavelengthRule astm_e2022_rule(const MultiSpectralDistributions& cmfs, const Eig
                           format_nm(width_nm) + " nm");
   const auto interval = static_cast<std::size_t>(std::llround(interval_nm));
   const Eigen::MatrixXd c = cmfs_1nm(cmfs, start_nm, end_nm);
-  Eigen::VectorXd S = Eigen::VectorXd::Ones(c.rows());
-  if (illuminant != nullptr) {
-    const auto values = illuminant->sample(wavelengths_1nm(start_nm, end_nm));
-    S = Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
-  }
-  WavelengthRule rule;
+  const Eigen::VectorXd S = illuminant_at(illuminant, wavelengths_1nm(start_nm, end_nm));
+  TristimulusWeights rule;
   rule.name = "ASTM E2022 " + format_nm(interval_nm) + " nm";
   if (illuminant != nullptr) rule.name.append(" (" + illuminant->name() + ")");
-  rule.wavelengths_nm = SpectralShape{std::round(start_nm), std::round(end_nm), std::round(interval_nm)}.wavelengths_nm();
-  rule.weights = normalised(tristimulus_weighting_factors_ASTME2022(c, S, interval).transpose(), luminance_row, who);
+  rule.shape = SpectralShape{std::round(start_nm), std::round(end_nm), std::round(interval_nm)};
+  rule.wavelengths_nm = rule.shape.wavelengths_nm();
+  rule.matrix = tristimulus_weighting_factors_ASTME2022(c, S, interval).transpose();
+  normalise(rule, luminance_row, 1.0);
   return rule;
 }
 
-WavelengthRule astm_e308_rule(const MultiSpectralDistributions& cmfs, const Eigen::RowVector3d& luminance_row,
+TristimulusWeights astm_e308_rule(const MultiSpectralDistributions& cmfs, const Eigen::RowVector3d& luminance_row,
                               const SpectralDistribution& illuminant, double start_nm, double end_nm,
                               double interval_nm) {
   check_range(start_nm, end_nm, "astm_e308_rule");
   const SpectralShape shape{start_nm, end_nm, interval_nm};
-  const TristimulusWeights tw = tristimulus_weights(cmfs, luminance_row, &illuminant, TristimulusMethod::ASTME308, shape);
-  WavelengthRule rule;
+  TristimulusWeights rule = tristimulus_weights(cmfs, luminance_row, &illuminant, TristimulusMethod::ASTME308, shape);
   rule.name = "ASTM E308 " + format_nm(interval_nm) + " nm";
-  rule.wavelengths_nm = shape.wavelengths_nm();
-  rule.weights = tw.matrix / 100.0;  // E308's perfect diffuser Y = 100 -> luminance 1
+  rule.matrix /= 100.0;  // E308's perfect diffuser Y = 100 -> luminance 1
+  rule.k /= 100.0;
   return rule;
 }
 
-WavelengthRule gaussian_quadrature_rule(const MultiSpectralDistributions& cmfs, const Eigen::RowVector3d& luminance_row,
+TristimulusWeights gaussian_quadrature_rule(const MultiSpectralDistributions& cmfs, const Eigen::RowVector3d& luminance_row,
                                         double start_nm, double end_nm, std::size_t k, QuadratureWeight weight) {
   const std::string who = "gaussian_quadrature_rule";
   check_cmfs(cmfs, luminance_row, who);
@@ -162,9 +131,10 @@ WavelengthRule gaussian_quadrature_rule(const MultiSpectralDistributions& cmfs, 
   }
   const QuadratureRule quadrature = gauss_quadrature_discrete(grid, w, k);
 
-  WavelengthRule rule;
+  TristimulusWeights rule;
   rule.name = "Gauss k=" + std::to_string(k);
   rule.wavelengths_nm = quadrature.nodes;
+  rule.shape = spanning_shape(rule.wavelengths_nm);
   Eigen::Matrix3Xd W(3, static_cast<Eigen::Index>(k));
   for (std::size_t i = 0; i < k; ++i) {
     // c̄ and w at the node, linear in the 1 nm tables (the continuous extension of the measure).
@@ -178,7 +148,8 @@ WavelengthRule gaussian_quadrature_rule(const MultiSpectralDistributions& cmfs, 
       throw InvalidArgument(who + ": the weight function vanishes at the node " + format_nm(quadrature.nodes[i]) + " nm");
     W.col(static_cast<Eigen::Index>(i)) = quadrature.weights[i] * c_node.transpose() / w_node;  // × Δλ = 1 nm
   }
-  rule.weights = normalised(W, luminance_row, who);
+  rule.matrix = W;
+  normalise(rule, luminance_row, 1.0);
   return rule;
 }
 

@@ -4,7 +4,6 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <initializer_list>
 #include <map>
 #include <optional>
@@ -13,6 +12,7 @@
 #include <vector>
 
 #include "spectral/errors.hpp"
+#include "spectral/io/text_input.hpp"
 
 namespace specshade {
 
@@ -117,21 +117,11 @@ bool is_reserved(const Token& t) {
 
 bool is_word(const Token& t, std::string_view word) { return !t.quoted && t.text == word; }
 
-// Parses a whole token as a finite number (decimal or exponent form); nan and inf are not.
+// A whole token as a finite number (text_input.hpp), or nullopt.
 std::optional<double> parse_number(std::string_view text) {
-  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-  if (text.empty() || text.front() == '+') return std::nullopt;
-  double value = 0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) return std::nullopt;
-  return value;
-}
-
-bool is_nan_or_inf(std::string_view text) {
-  std::string lower(text);
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (!lower.empty() && (lower[0] == '-' || lower[0] == '+')) lower.erase(0, 1);
-  return lower == "nan" || lower == "inf" || lower == "infinity" || lower == "1.#inf" || lower == "1.#qnan";
+  const ParsedNumber parsed = parse_finite_number(text);
+  if (!parsed.ok()) return std::nullopt;
+  return parsed.value;
 }
 
 std::optional<std::size_t> parse_count(std::string_view text) {
@@ -179,19 +169,21 @@ class Parser {
 
   // Reads tables up to and including the first with spectral fields (later tables are not
   // read). Returns all tables read; the last is the spectral one, if any.
-  std::vector<Table> parse(std::istream& input) {
-    std::string line;
-    while (std::getline(input, line)) {
+  std::vector<Table> parse(std::string_view text_with_bom) {
+    const std::string_view text = without_utf8_bom(text_with_bom);
+    // Lines as std::getline splits them: at '\n', a final line without one included.
+    for (std::size_t position = 0; position < text.size();) {
+      const std::size_t newline = text.find('\n', position);
+      const std::string_view line =
+          text.substr(position, newline == std::string_view::npos ? std::string_view::npos : newline - position);
+      position = newline == std::string_view::npos ? text.size() : newline + 1;
       ++line_number_;
-      std::string_view text = line;
-      if (line_number_ == 1 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 BOM
-      const auto tokens = tokenize(text, source_, line_number_);
+      const auto tokens = tokenize(line, source_, line_number_);
       if (tokens.empty()) continue;
       any_content_ = true;
       process(tokens);
       if (state_ == State::AfterData && has_spectral_fields(tables_.back())) return std::move(tables_);
     }
-    if (input.bad()) throw ParseError(source_, 0, "read error");
     finish();
     return std::move(tables_);
   }
@@ -497,13 +489,11 @@ SpectralTable to_spectral_table(const Table& t, const std::string& source) {
     for (Eigen::Index r = 0; r < rows; ++r) {
       const SpectralField& f = fields[static_cast<std::size_t>(r)];
       const std::string& text = row.values[f.column].text;
-      const auto value = parse_number(text);
-      if (!value) {
-        const std::string where = "set " + std::to_string(c + 1) + ", field '" + t.fields[f.column].name + "': ";
-        if (is_nan_or_inf(text)) throw ParseError(source, row.line, where + "'" + text + "' is not a finite number");
-        throw ParseError(source, row.line, where + "expected a number, found '" + text + "'");
-      }
-      values(r, c) = *value;
+      const ParsedNumber parsed = parse_finite_number(text);
+      if (!parsed.ok())
+        throw ParseError(source, row.line, "set " + std::to_string(c + 1) + ", field '" + t.fields[f.column].name +
+                                               "': " + number_problem_message(text, parsed.problem));
+      values(r, c) = parsed.value;
     }
   }
 
@@ -549,8 +539,15 @@ SpectralTable to_spectral_table(const Table& t, const std::string& source) {
 }  // namespace
 
 SpectralTable read_cgats(std::istream& input, const std::string& source_name) {
+  std::ostringstream contents;
+  contents << input.rdbuf();
+  if (input.bad()) throw ParseError(source_name, 0, "read error");
+  return read_cgats_text(contents.view(), source_name);
+}
+
+SpectralTable read_cgats_text(std::string_view text, const std::string& source_name) {
   Parser parser(source_name);
-  const std::vector<Table> tables = parser.parse(input);
+  const std::vector<Table> tables = parser.parse(text);
   if (tables.empty()) throw ParseError(source_name, 0, "no tables; expected spectral data");
   if (!Parser::has_spectral_fields(tables.back())) {
     const Table& first = tables.front();
@@ -564,15 +561,6 @@ SpectralTable read_cgats(std::istream& input, const std::string& source_name) {
   return to_spectral_table(tables.back(), source_name);
 }
 
-SpectralTable read_cgats_text(std::string_view text, const std::string& source_name) {
-  std::istringstream input{std::string(text)};
-  return read_cgats(input, source_name);
-}
-
-SpectralTable read_cgats_file(const std::string& path) {
-  std::ifstream input(path, std::ios::binary);
-  if (!input) throw ParseError(path, 0, "cannot open file for reading");
-  return read_cgats(input, path);
-}
+SpectralTable read_cgats_file(const std::string& path) { return read_cgats_text(read_text_file(path), path); }
 
 }  // namespace specshade

@@ -1,15 +1,10 @@
 #include "spectral/io/csv_reader.hpp"
 
-#include <algorithm>
-#include <cctype>
-#include <charconv>
-#include <cmath>
-#include <fstream>
-#include <optional>
 #include <sstream>
 #include <vector>
 
 #include "spectral/errors.hpp"
+#include "spectral/io/text_input.hpp"
 
 namespace specshade {
 
@@ -34,35 +29,6 @@ std::vector<std::string_view> split(std::string_view line, char separator) {
   return cells;
 }
 
-// "nan", "inf" or "infinity" in any case, with an optional sign (no allocation: this runs
-// for every cell of large files).
-bool is_nan_or_inf(std::string_view cell) {
-  if (!cell.empty() && (cell.front() == '-' || cell.front() == '+')) cell.remove_prefix(1);
-  auto equals_lower = [cell](std::string_view word) {
-    if (cell.size() != word.size()) return false;
-    for (std::size_t i = 0; i < word.size(); ++i)
-      if (std::tolower(static_cast<unsigned char>(cell[i])) != word[i]) return false;
-    return true;
-  };
-  return equals_lower("nan") || equals_lower("inf") || equals_lower("infinity");
-}
-
-// Parses a whole cell as a number (decimal or exponent form). Rejects nan and inf (which
-// std::from_chars accepts) and a sign after '+'.
-std::optional<double> parse_number(std::string_view cell) {
-  if (cell.empty()) return std::nullopt;
-  const char lead = cell.size() > 1 && (cell.front() == '-' || cell.front() == '+') ? cell[1] : cell.front();
-  if ((lead == 'n' || lead == 'N' || lead == 'i' || lead == 'I') && is_nan_or_inf(cell)) return std::nullopt;
-  if (cell.front() == '+') {
-    cell.remove_prefix(1);
-    if (cell.empty() || cell.front() == '-') return std::nullopt;
-  }
-  double value = 0;
-  const auto [end, error] = std::from_chars(cell.data(), cell.data() + cell.size(), value);
-  if (error != std::errc() || end != cell.data() + cell.size()) return std::nullopt;
-  return value;
-}
-
 // Shortest form (%g): 3.8e-07 and 0.38, which std::to_string would print as 0.000000.
 std::string format_number(double value) {
   std::ostringstream s;
@@ -76,7 +42,8 @@ char detect_separator(std::string_view header) {
   return ',';
 }
 
-SpectralTable parse_spectral_csv(std::string_view input, const std::string& source) {
+SpectralTable parse_spectral_csv(std::string_view text_with_bom, const std::string& source) {
+  const std::string_view input = without_utf8_bom(text_with_bom);
   SpectralTable table;
   table.source = source;
   std::vector<std::string> labels;
@@ -95,8 +62,7 @@ SpectralTable parse_spectral_csv(std::string_view input, const std::string& sour
         input.substr(position, newline == std::string_view::npos ? std::string_view::npos : newline - position);
     position = newline == std::string_view::npos ? input.size() : newline + 1;
     ++line_number;
-    std::string_view text = trim(line);
-    if (line_number == 1 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 BOM
+    const std::string_view text = trim(line);
     if (text.empty()) continue;
     if (text.front() == '#') {
       if (have_header) continue;
@@ -111,7 +77,7 @@ SpectralTable parse_spectral_csv(std::string_view input, const std::string& sour
       const auto cells = split(text, separator);
       header_line = line_number;
       have_header = true;
-      if (!parse_number(cells[0])) {  // a header row of names
+      if (!parse_finite_number(cells[0]).ok()) {  // a header row of names
         if (cells.size() < 2)
           throw ParseError(source, line_number, "expected a header 'wavelength_nm,<sample>...' with at least 2 columns");
         for (std::size_t i = 1; i < cells.size(); ++i) {
@@ -131,26 +97,20 @@ SpectralTable parse_spectral_csv(std::string_view input, const std::string& sour
                                                 std::to_string(header_line) + "), found " + std::to_string(cells.size()));
     std::vector<double> values(labels.size());
     for (std::size_t i = 0; i < cells.size(); ++i) {
-      const auto value = parse_number(cells[i]);
-      // The column's name for a message (built only when there is one to give).
-      auto column_name = [&] { return i == 0 ? std::string("wavelength_nm") : std::string("'").append(labels[i - 1]).append("'"); };
-      if (!value || !std::isfinite(*value)) {
-        const std::string column = column_name();
-        if (!value) {
-          if (is_nan_or_inf(cells[i]))
-            throw ParseError(source, line_number, "column " + column + ": '" + std::string(cells[i]) + "' is not a finite number");
-          throw ParseError(source, line_number, "column " + column + ": expected a number, found '" + std::string(cells[i]) + "'");
-        }
-        throw ParseError(source, line_number, "column " + column + ": '" + std::string(cells[i]) + "' is out of range");
+      const ParsedNumber parsed = parse_finite_number(cells[i]);
+      if (!parsed.ok()) {
+        const std::string column = i == 0 ? std::string("wavelength_nm") : "'" + labels[i - 1] + "'";
+        throw ParseError(source, line_number, "column " + column + ": " + number_problem_message(cells[i], parsed.problem));
       }
+      const double value = parsed.value;
       if (i == 0) {
-        if (!wavelengths.empty() && !(*value > wavelengths.back()))
+        if (!wavelengths.empty() && !(value > wavelengths.back()))
           throw ParseError(source, line_number, "wavelength " + std::string(cells[0]) + " nm " +
-                                                    (*value == wavelengths.back() ? "repeats" : "decreases from") + " the previous row's " +
+                                                    (value == wavelengths.back() ? "repeats" : "decreases from") + " the previous row's " +
                                                     std::to_string(wavelengths.back()) + " nm; expected strictly increasing wavelengths");
-        wavelengths.push_back(*value);
+        wavelengths.push_back(value);
       } else {
-        values[i - 1] = *value;
+        values[i - 1] = value;
       }
     }
     if (rows.empty()) first_data_line = line_number;
@@ -195,10 +155,6 @@ SpectralTable read_spectral_csv_text(std::string_view text, const std::string& s
   return parse_spectral_csv(text, source_name);
 }
 
-SpectralTable read_spectral_csv_file(const std::string& path) {
-  std::ifstream input(path, std::ios::binary);
-  if (!input) throw ParseError(path, 0, "cannot open file for reading");
-  return read_spectral_csv(input, path);
-}
+SpectralTable read_spectral_csv_file(const std::string& path) { return parse_spectral_csv(read_text_file(path), path); }
 
 }  // namespace specshade

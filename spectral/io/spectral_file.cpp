@@ -3,12 +3,10 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "spectral/io/cgats_reader.hpp"
 #include "spectral/io/csv_reader.hpp"
-#include "spectral/errors.hpp"
+#include "spectral/io/text_input.hpp"
 
 namespace specshade {
 
@@ -33,7 +31,7 @@ std::string_view first_word(std::string_view line) {
 // CGATS.17 structure keywords (ISO 28178 clause 5) at the start of a line, or a first line
 // naming CGATS.
 bool looks_like_cgats(std::string_view text) {
-  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 BOM
+  text = without_utf8_bom(text);
   bool first = true;
   while (!text.empty()) {
     const std::size_t newline = text.find('\n');
@@ -66,15 +64,6 @@ SpectralTable read_spectral_text(std::string_view text, const std::string& sourc
   return read_spectral_csv_text(text, source_name);
 }
 
-SpectralTable read_spectral_file(const std::string& path) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) throw ParseError(path, 0, "cannot open file for reading");
-  std::ifstream input(path, std::ios::binary);
-  if (!input) throw ParseError(path, 0, "cannot open file for reading");
-  std::ostringstream contents;
-  contents << input.rdbuf();
-  if (input.bad()) throw ParseError(path, 0, "cannot open file for reading");
-  return read_spectral_text(contents.view(), path);  // parsed in place, not copied
-}
+SpectralTable read_spectral_file(const std::string& path) { return read_spectral_text(read_text_file(path), path); }
 
 }  // namespace specshade

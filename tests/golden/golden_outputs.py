@@ -9,8 +9,12 @@ what they produced; `compare` then says, file by file, whether two recordings ag
     golden_outputs.py record BUILD_DIR/cli/specshade OUT_DIR
     golden_outputs.py compare OLD_DIR NEW_DIR
 
+compare exits 1 when a file differs.
+
 What "the same" means, per kind of file:
-  - EXR, CSV, JSON, SVG, text: the bytes;
+  - EXR, CSV, JSON, SVG, text: the bytes; where the bytes differ, CSV and JSON files count as
+    "equal to 1e-12" when only their numbers differ, each by at most 1e-12 relative (a
+    formula merely reordered);
   - PNG: the decoded pixels, the image size and format, and the text chunks (an encoder
     may compress the same image to other bytes);
   - HTML: the bytes once every embedded PNG (data:image/png;base64,...) is replaced by the
@@ -158,19 +162,45 @@ def record(binary, out):
     print(f"golden_outputs: {len(manifest['files'])} files and {len(stdout)} runs recorded in {out}")
 
 
-def compare(old_dir, new_dir):
+NUMBER = re.compile(r"-?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][-+]?[0-9]+)?")
+
+
+def numbers_close(old_path, new_path, tolerance):
+    """Whether two text files are the same but for numbers within tolerance (relative, with
+    an absolute floor of tolerance): the largest relative difference, or None if the text
+    around the numbers differs."""
+    a, b = open(old_path).read(), open(new_path).read()
+    if NUMBER.sub("#", a) != NUMBER.sub("#", b):
+        return None
+    worst = 0.0
+    for x, y in zip(NUMBER.findall(a), NUMBER.findall(b)):
+        if x != y:
+            x, y = float(x), float(y)
+            worst = max(worst, abs(x - y) / max(abs(x), abs(y), 1.0))
+    return worst if worst <= tolerance else None
+
+
+def compare(old_dir, new_dir, tolerance=1e-12):
+    """Files identical, or (CSV, JSON) equal to `tolerance` where a formula is reordered."""
     old = json.load(open(f"{old_dir}/manifest.json"))
     new = json.load(open(f"{new_dir}/manifest.json"))
-    differ = 0
+    differ = close = 0
     for section in ["files", "stdout"]:
         for key in sorted(set(old[section]) | set(new[section])):
             a, b = old[section].get(key), new[section].get(key)
-            if a != b:
-                differ += 1
-                state = "missing in new" if b is None else "new" if a is None else "differs"
-                print(f"{section}: {key}: {state}")
-    same = len(old["files"]) + len(old["stdout"]) - differ
-    print(f"golden_outputs: {same} identical, {differ} different")
+            if a == b:
+                continue
+            if a is not None and b is not None and section == "files" and key.endswith((".csv", ".json")):
+                worst = numbers_close(f"{old_dir}/{key}", f"{new_dir}/{key}", tolerance)
+                if worst is not None:
+                    close += 1
+                    print(f"{section}: {key}: equal to {tolerance:g} (largest relative difference {worst:.3g})")
+                    continue
+            differ += 1
+            state = "missing in new" if b is None else "new" if a is None else "differs"
+            print(f"{section}: {key}: {state}")
+    same = len(old["files"]) + len(old["stdout"]) - differ - close
+    print(f"golden_outputs: {same} identical, {close} equal to {tolerance:g}, {differ} different")
     return 1 if differ else 0
 
 

@@ -6,8 +6,9 @@
 // - Spectrum: the values of S(λ) on the wavelengths of a SpectralGrid, stored inline (no heap
 //   allocation per pixel) for up to kMaxBands bands.
 //
-// Scale: a grid integrates with the r̄ḡb̄ table times Δλ and a factor chosen so that the
-// equal-energy spectrum E of value 1 has luminance Y = 1 (Y = 0.17697 R + 0.81240 G +
+// Scale: a grid integrates with weights on its wavelengths (tristimulus_weights.hpp), the
+// r̄ḡb̄ table times Δλ or any point rule, scaled so that the equal-energy spectrum E of value 1
+// has luminance Y = 1 (Y = 0.17697 R + 0.81240 G +
 // 0.01063 B, the CIE 1931 RGB luminance). Light spectra are normalised to Y = 1 in scenes, so
 // normalised colours C̄ of the paper's eq. (4) are these values directly.
 
@@ -15,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "spectral/integration/tristimulus_weights.hpp"
 #include "spectral/spectral_distribution.hpp"
 #include "spectral/spectral_shape.hpp"
 
@@ -30,35 +32,34 @@ class SpectralGrid {
   // InvalidArgument for an invalid shape or more than kMaxBands wavelengths.
   explicit SpectralGrid(const SpectralShape& shape = {380.0, 780.0, 5.0});
 
-  // Any point rule: RGB = to_CIE_RGB · S(λ_i) (Gaussian quadrature, ASTM E2022 weights, ...);
-  // the weights are rescaled so that E = 1 has Y = 1. `name` describes the rule in messages.
-  // Throws InvalidArgument for no or more than kMaxBands wavelengths, non-increasing or
-  // non-finite wavelengths, a weight matrix of another width, or weights giving E no luminance.
-  SpectralGrid(std::vector<double> wavelengths_nm, Eigen::Matrix<double, 3, Eigen::Dynamic> to_CIE_RGB, std::string name);
+  // Any point rule of r̄ḡb̄ weights: RGB = rule.matrix · S(λ_i) (Gaussian quadrature, ASTM
+  // E2022 weights, ...); the weights are rescaled so that E = 1 has Y = 1, rule.name describes
+  // the grid in messages. Throws InvalidArgument for no or more than kMaxBands wavelengths,
+  // non-increasing or non-finite wavelengths, a weight matrix of another width, or weights
+  // giving E no luminance.
+  explicit SpectralGrid(TristimulusWeights rule);
 
   // The uniform shape, or for a point rule the shape spanning its wavelengths (interval: their
   // mean spacing); name() describes the grid either way.
-  const SpectralShape& shape() const { return shape_; }
-  const std::string& name() const { return name_; }
-  int size() const { return static_cast<int>(wavelengths_nm_.size()); }
-  const std::vector<double>& wavelengths_nm() const { return wavelengths_nm_; }
+  const SpectralShape& shape() const { return weights_.shape; }
+  const std::string& name() const { return weights_.name; }
+  int size() const { return static_cast<int>(weights_.wavelengths_nm.size()); }
+  const std::vector<double>& wavelengths_nm() const { return weights_.wavelengths_nm; }
 
   // sd on this grid, with its own interpolation and extrapolation.
   Spectrum sample(const SpectralDistribution& sd) const;
   Spectrum constant(double value) const { return Spectrum::Constant(size(), value); }
 
   // ∫ c̄ S dλ for the CIE 1931 r̄ḡb̄, on the scale above.
-  RGB integrate(const Spectrum& S) const { return (to_CIE_RGB_ * S.matrix()).array(); }
+  RGB integrate(const Spectrum& S) const { return (weights_.matrix * S.matrix()).array(); }
   double luminance(const Spectrum& S) const { return (luminance_row_ * S.matrix()).value(); }
-  const Eigen::Matrix<double, 3, Eigen::Dynamic>& to_CIE_RGB() const { return to_CIE_RGB_; }
+  const Eigen::Matrix<double, 3, Eigen::Dynamic>& to_CIE_RGB() const { return weights_.matrix; }
+  const TristimulusWeights& weights() const { return weights_; }
 
  private:
   void normalise();
 
-  SpectralShape shape_;
-  std::string name_;
-  std::vector<double> wavelengths_nm_;
-  Eigen::Matrix<double, 3, Eigen::Dynamic> to_CIE_RGB_;
+  TristimulusWeights weights_;  // r̄ḡb̄ weights on the grid's wavelengths
   Eigen::RowVectorXd luminance_row_;
 };
 

@@ -1,0 +1,106 @@
+#include "spectral/io/text_input.hpp"
+
+#include <fast_float/fast_float.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <system_error>
+
+#include "spectral/errors.hpp"
+
+namespace specshade {
+
+namespace {
+
+char ascii_lower(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
+
+// text equals lower (lower case) but for the case of ASCII letters.
+bool equals_ignoring_case(std::string_view text, std::string_view lower) {
+  return text.size() == lower.size() &&
+         std::equal(text.begin(), text.end(), lower.begin(), [](char t, char l) { return ascii_lower(t) == l; });
+}
+
+// nan(n-char-sequence) of C and C++ (strtod, std::from_chars): letters, digits and '_'.
+bool is_nan_with_payload(std::string_view unsigned_token) {
+  if (unsigned_token.size() < 5 || !equals_ignoring_case(unsigned_token.substr(0, 4), "nan(") ||
+      unsigned_token.back() != ')')
+    return false;
+  const std::string_view payload = unsigned_token.substr(4, unsigned_token.size() - 5);
+  return std::all_of(payload.begin(), payload.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+  });
+}
+
+// Whether the significand of a number (the part before its exponent) has a non-zero digit:
+// a number that does and reads as zero has underflowed.
+bool has_nonzero_significand(std::string_view number) {
+  for (const char c : number) {
+    if (c == 'e' || c == 'E') return false;
+    if (c >= '1' && c <= '9') return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::string read_text_file(const std::string& path) {
+  const auto cannot_open = [&path] { return ParseError(path, 0, "cannot open file for reading"); };
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) throw cannot_open();
+  std::ifstream input(path, std::ios::binary);
+  if (!input) throw cannot_open();
+  std::string text;
+  if (const auto size = std::filesystem::file_size(path, error); !error) text.reserve(size);
+  std::array<char, 1 << 16> chunk;
+  while (input) {
+    input.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    text.append(chunk.data(), static_cast<std::size_t>(input.gcount()));
+  }
+  if (input.bad() || !input.eof()) throw cannot_open();
+  return text;
+}
+
+std::string_view without_utf8_bom(std::string_view text) {
+  return text.starts_with("\xEF\xBB\xBF") ? text.substr(3) : text;
+}
+
+bool is_non_finite_spelling(std::string_view token) {
+  if (!token.empty() && (token.front() == '+' || token.front() == '-')) token.remove_prefix(1);
+  return std::any_of(kNonFiniteSpellings.begin(), kNonFiniteSpellings.end(),
+                     [token](std::string_view spelling) { return equals_ignoring_case(token, spelling); }) ||
+         is_nan_with_payload(token);
+}
+
+ParsedNumber parse_finite_number(std::string_view token) {
+  const auto problem = [](NumberProblem p) { return ParsedNumber{0.0, p}; };
+  std::string_view number = token;
+  // std::from_chars and fast_float take '-' only; one '+' is taken here.
+  if (!number.empty() && number.front() == '+') {
+    number.remove_prefix(1);
+    if (!number.empty() && (number.front() == '+' || number.front() == '-')) return problem(NumberProblem::NotANumber);
+  }
+  if (number.empty()) return problem(NumberProblem::NotANumber);
+  double value = 0;
+  const char* const end = number.data() + number.size();
+  const auto [stop, error] = fast_float::from_chars(number.data(), end, value);
+  if (error != std::errc() || stop != end)  // "1.#inf" stops after "1."
+    return problem(is_non_finite_spelling(token) ? NumberProblem::NonFiniteSpelling : NumberProblem::NotANumber);
+  // fast_float reads nan and inf, and an overflow as infinity.
+  if (!std::isfinite(value))
+    return problem(is_non_finite_spelling(token) ? NumberProblem::NonFiniteSpelling : NumberProblem::OutOfRange);
+  if (value == 0.0 && has_nonzero_significand(number)) return problem(NumberProblem::OutOfRange);
+  return ParsedNumber{value, NumberProblem::None};
+}
+
+std::string number_problem_message(std::string_view token, NumberProblem problem) {
+  std::string message;
+  if (problem == NumberProblem::NonFiniteSpelling) return message.append("'").append(token).append("' is not a finite number");
+  message.append("expected a number, found '").append(token).append("'");
+  if (problem == NumberProblem::OutOfRange) message.append(", beyond the range of double");
+  return message;
+}
+
+}  // namespace specshade
