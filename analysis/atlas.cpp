@@ -3,7 +3,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <fmt/format.h>
 #include <numbers>
 #include <sstream>
 
@@ -28,12 +28,6 @@ constexpr SpectralShape kMetalAtlasShape{360.0, 780.0, 5.0};
 constexpr SpectralShape kColorCheckerShape{380.0, 780.0, 5.0};
 constexpr double kMaxAngleDeg = 89.0;
 constexpr double kReportAngleDeg = 80.0;
-
-std::string format(const char* pattern, double v) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, pattern, v);
-  return buffer;
-}
 
 // The weights of one illuminant, computed once for every metal.
 struct IlluminantWeights {
@@ -61,7 +55,7 @@ IlluminantWeights illuminant_weights(const std::string& name) {
 // Angles of the curve: 0, step, ... <= 89° (to 1e-9° so that 89 itself is reached).
 std::vector<double> angle_grid(double step_deg) {
   if (!std::isfinite(step_deg) || !(step_deg > 0.0) || step_deg > kMaxAngleDeg)
-    throw InvalidArgument("atlas angle step " + format("%g", step_deg) + "° must be in (0, 89]");
+    throw InvalidArgument("atlas angle step " + fmt::format("{:g}", step_deg) + "° must be in (0, 89]");
   std::vector<double> angles;
   for (int i = 0;; ++i) {
     const double a = static_cast<double>(i) * step_deg;
@@ -162,9 +156,9 @@ std::string describe(const FresnelAngleCurve& curve) {
   for (std::size_t i = 1; i < curve.delta_E00.size(); ++i)
     if (curve.delta_E00[i] > curve.delta_E00[worst]) worst = i;
   std::string s = curve.metal + " under " + curve.illuminant + ", " + curve.approximation + ": max ΔE00 = " +
-                  format("%.3g", curve.max_delta_E00);
-  if (!curve.angle_deg.empty()) s += " at " + format("%g", curve.angle_deg[worst]) + "°";
-  s += ", ΔE00 at 80° = " + format("%.3g", curve.delta_E00_at_80deg) + " (" +
+                  fmt::format("{:.3g}", curve.max_delta_E00);
+  if (!curve.angle_deg.empty()) s += " at " + fmt::format("{:g}", curve.angle_deg[worst]) + "°";
+  s += ", ΔE00 at 80° = " + fmt::format("{:.3g}", curve.delta_E00_at_80deg) + " (" +
        std::to_string(curve.angle_deg.size()) + " angles)";
   return s;
 }
@@ -213,8 +207,8 @@ std::vector<WhiteLightError> colorchecker_white_light_errors(const std::vector<s
 }
 
 std::string describe(const WhiteLightError& error) {
-  return error.patch + " under " + error.illuminant + ": ΔE00 = " + format("%.3g", error.delta_E00_unadapted) +
-         " unadapted, " + format("%.3g", error.delta_E00_adapted) + " adapted (CAT02)";
+  return error.patch + " under " + error.illuminant + ": ΔE00 = " + fmt::format("{:.3g}", error.delta_E00_unadapted) +
+         " unadapted, " + fmt::format("{:.3g}", error.delta_E00_adapted) + " adapted (CAT02)";
 }
 
 std::vector<WhiteLightSummary> summarise(const std::vector<WhiteLightError>& errors) {
@@ -238,9 +232,9 @@ std::vector<WhiteLightSummary> summarise(const std::vector<WhiteLightError>& err
 
 std::string describe(const WhiteLightSummary& s) {
   return "ColorChecker under " + s.illuminant + " (" + std::to_string(s.patches) +
-         " patches), white-light assumption: ΔE00 mean " + format("%.3g", s.mean_unadapted) + ", max " +
-         format("%.3g", s.max_unadapted) + " unadapted; mean " + format("%.3g", s.mean_adapted) + ", max " +
-         format("%.3g", s.max_adapted) + " adapted (CAT02)";
+         " patches), white-light assumption: ΔE00 mean " + fmt::format("{:.3g}", s.mean_unadapted) + ", max " +
+         fmt::format("{:.3g}", s.max_unadapted) + " unadapted; mean " + fmt::format("{:.3g}", s.mean_adapted) + ", max " +
+         fmt::format("{:.3g}", s.max_adapted) + " adapted (CAT02)";
 }
 
 std::string to_csv(const std::vector<WhiteLightError>& errors) {

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
+#include <fmt/format.h>
 #include <span>
 
 #include "shading/models/metal_ior.hpp"
@@ -19,12 +19,6 @@ namespace specshade {
 namespace {
 
 constexpr int kMaxIterations = 200;
-
-std::string format(const char* pattern, double v) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, pattern, v);
-  return buffer;
-}
 
 const Eigen::Matrix3d& cie_rgb_to_XYZ() {
   static const Eigen::Matrix3d m = rgb_colour_space("cie-rgb").RGB_to_XYZ;
@@ -98,7 +92,7 @@ Evaluation evaluate(const LobeFitScene& scene, const std::vector<double>& cosine
 std::string form_name(CosinePowerForm form) { return form == CosinePowerForm::HalfVector ? "eq15" : "eq16"; }
 
 LobeFitScene lobe_fit_scene(double d, const RGB& object, int samples) {
-  if (!(d >= 0.0 && d <= 1.0)) throw InvalidArgument("lobe fit: d = " + format("%g", d) + " must be in [0, 1]");
+  if (!(d >= 0.0 && d <= 1.0)) throw InvalidArgument("lobe fit: d = " + fmt::format("{:g}", d) + " must be in [0, 1]");
   if (samples < 2 || samples > 4096)
     throw InvalidArgument("lobe fit: samples = " + std::to_string(samples) + " must be in [2, 4096]");
   if (!object.allFinite()) throw InvalidArgument("lobe fit: the object colour is not finite");
@@ -137,12 +131,12 @@ std::string describe(const LobeFitTarget& target) {
   if (const auto* m = std::get_if<MicrofacetTarget>(&target)) {
     std::string s = "eq12 (";
     for (std::size_t j = 0; j < m->lobes.size(); ++j)
-      s += (j ? ", " : "") + std::string("w") + std::to_string(j + 1) + " = " + format("%.4g", m->lobes[j].weight) +
-           " m" + std::to_string(j + 1) + " = " + format("%.4g", m->lobes[j].m);
+      s += (j ? ", " : "") + std::string("w") + std::to_string(j + 1) + " = " + fmt::format("{:.4g}", m->lobes[j].weight) +
+           " m" + std::to_string(j + 1) + " = " + fmt::format("{:.4g}", m->lobes[j].m);
     return s + ")";
   }
   const auto& c = std::get<CosinePowerTarget>(target);
-  return form_name(c.form) + " (a = " + format("%.4g", c.a) + ", n = " + format("%.4g", c.exponent) + ")";
+  return form_name(c.form) + " (a = " + fmt::format("{:.4g}", c.a) + ", n = " + fmt::format("{:.4g}", c.exponent) + ")";
 }
 
 std::vector<RGB> render_lobe_fit_target(const LobeFitScene& scene, const LobeFitTarget& target) {
@@ -275,10 +269,10 @@ CosineLobeFit fit_cosine_lobe(CosinePowerForm form, double d, const std::vector<
 std::string describe(const CosineLobeFit& fit) {
   std::string s = fit.form + " fit to " + (fit.target.empty() ? std::string("given colours") : fit.target);
   if (!fit.metal.empty()) s += ", " + fit.metal + " under " + fit.illuminant;
-  s += " (d = " + format("%g", fit.d) + ", " + std::to_string(fit.pixels) + " pixels): a = " +
-       format("%.5g", fit.a) + ", n = " + format("%.5g", fit.exponent) + "; RMS ΔE*ab " +
-       format("%.3g", fit.rms_residual) + " (start " + format("%.3g", fit.initial_rms_residual) + "); ΔE00 mean " +
-       format("%.3g", fit.mean_delta_E00) + ", max " + format("%.3g", fit.max_delta_E00) + "; " +
+  s += " (d = " + fmt::format("{:g}", fit.d) + ", " + std::to_string(fit.pixels) + " pixels): a = " +
+       fmt::format("{:.5g}", fit.a) + ", n = " + fmt::format("{:.5g}", fit.exponent) + "; RMS ΔE*ab " +
+       fmt::format("{:.3g}", fit.rms_residual) + " (start " + fmt::format("{:.3g}", fit.initial_rms_residual) + "); ΔE00 mean " +
+       fmt::format("{:.3g}", fit.mean_delta_E00) + ", max " + fmt::format("{:.3g}", fit.max_delta_E00) + "; " +
        std::to_string(fit.iterations) + " iterations, " + (fit.converged ? "converged" : "not converged");
   return s;
 }

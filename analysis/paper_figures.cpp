@@ -1,6 +1,6 @@
 #include "analysis/paper_figures.hpp"
 
-#include <cstdio>
+#include <fmt/format.h>
 #include <map>
 
 #include "shading/models/metal_ior.hpp"
@@ -11,11 +11,7 @@ namespace specshade {
 
 namespace {
 
-std::string format_value(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", v);
-  return buffer;
-}
+std::string format_value(double v) { return fmt::format("{:g}", v); }
 
 Material colorchecker(const std::string& patch) {
   const auto& chart = dataset("reflectances/colorchecker_babelcolor_avg.csv").distributions;

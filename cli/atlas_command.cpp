@@ -1,6 +1,6 @@
 // `specshade atlas --out OUT_DIR [--json METRICS.json]`: the validation atlas of the paper's
 // approximations — metal Fresnel terms against the exact conductor term by incidence angle,
-// the white-light error of the ColorChecker, and eq. (15)/(16) fitted to eq. (12).
+// the white-light error of the ColorChecker, and eq. (15), eq. (16) fitted to eq. (12).
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -55,7 +55,7 @@ std::string n3(double v) { return fmt::format("{:.3g}", v); }
 Command add_atlas_command(CLI::App& app) {
   auto o = std::make_shared<AtlasOptions>();
   auto* sub = app.add_subcommand("atlas", "The validation atlas: every metal x illuminant x Fresnel approximation, "
-                                          "the ColorChecker white-light error, fitted eq. (15)/(16)");
+                                          "the ColorChecker white-light error, fitted eq. (15), eq. (16)");
   sub->add_option("--out", o->out, "Output directory (created if missing)")->capture_default_str();
   sub->add_option("--json", o->json, "Also write the metrics as JSON");
   sub->add_option("--step", o->step_deg, "Angle step in degrees")->check(CLI::Range(0.1, 30.0))->capture_default_str();

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
+#include <fmt/format.h>
 #include <string>
 
 #include "image/text_renderer.hpp"
@@ -66,9 +66,7 @@ void check_arguments(std::span<const double> values, int width, int height, doub
 
 // Up to three significant digits: 0, 0.5, 1.25, 10, 1e+03.
 std::string tick_label(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g", value);
-  return buffer;
+  return fmt::format("{:.3g}", value);
 }
 
 void fill_rect(ImageRGB& image, int x0, int y0, int x1, int y1, const Eigen::Array3f& colour) {

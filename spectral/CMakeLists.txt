@@ -15,6 +15,7 @@ add_custom_command(
 specshade_add_library(spectral
   SOURCES ${EMBEDDED_DATASETS_CPP}
   PUBLIC Eigen3::Eigen
+  PRIVATE fmt::fmt
   PRIVATE_HEADERS embedded_datasets.hpp)
 
 # fast_float (Debian libfast-float-dev): header-only, correctly rounded number parsing for

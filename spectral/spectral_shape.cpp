@@ -1,7 +1,7 @@
 #include "spectral/spectral_shape.hpp"
 
 #include <cmath>
-#include <sstream>
+#include <fmt/format.h>
 
 #include "spectral/errors.hpp"
 
@@ -28,9 +28,7 @@ std::vector<double> SpectralShape::wavelengths_nm() const {
 }
 
 std::string SpectralShape::to_string() const {
-  std::ostringstream s;
-  s << start_nm << "-" << end_nm << " nm, " << interval_nm << " nm";
-  return s.str();
+  return fmt::format("{:g}-{:g} nm, {:g} nm", start_nm, end_nm, interval_nm);
 }
 
 }  // namespace specshade

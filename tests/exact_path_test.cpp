@@ -174,10 +174,10 @@ TEST(SpectralSampling, PointRuleGridEqualsUniformGrid) {
   one_nm.name = "1 nm as a rule";
   const GridSampling rule{std::make_shared<const SpectralGrid>(one_nm)};
   EXPECT_LT(delta_E00(brute_force_1nm(scene), render(scene, {SpectralPath{rule}})).max, 1e-6);
-  EXPECT_THROW(SpectralGrid(TristimulusWeights{.name = "decreasing", .wavelengths_nm = {500, 400},
+  EXPECT_THROW(SpectralGrid(TristimulusWeights{.name = "decreasing", .shape = {}, .wavelengths_nm = {500, 400},
                                                .matrix = Eigen::Matrix<double, 3, 2>::Ones()}),
                InvalidArgument);
-  EXPECT_THROW(SpectralGrid(TristimulusWeights{.name = "wrong width", .wavelengths_nm = {400, 500},
+  EXPECT_THROW(SpectralGrid(TristimulusWeights{.name = "wrong width", .shape = {}, .wavelengths_nm = {400, 500},
                                                .matrix = Eigen::Matrix<double, 3, 3>::Ones()}),
                InvalidArgument);
 }

@@ -172,15 +172,15 @@ TEST(SpectralVersusRGB, AgreeForOneLightSpectrum) {
               << model << " " << light_name << " " << patch;
         };
         const PhongParameters p{0.5, 0.8, 10};
-        agree(phong<Spectrum>(CI, S, p), phong<RGB>(C0, R, p), "eq. (1)/(2)");
+        agree(phong<Spectrum>(CI, S, p), phong<RGB>(C0, R, p), "eq. (1), eq. (2)");
         agree(phong_white_highlight<Spectrum>(CI, S, white_spectrum, p), phong_white_highlight<RGB>(C0, R, white, p),
-              "eq. (3)/(4)");
+              "eq. (3), eq. (4)");
         const TranslucencyParameters t{0.5, 1.0, 10, 0.8, 1.0};
         agree(translucent<Spectrum>(0.3 * CI, CI, S, white_spectrum, 0.7, t),
-              translucent<RGB>(0.3 * C0, C0, R, white, 0.7, t), "eq. (7)/(8)");
+              translucent<RGB>(0.3 * C0, C0, R, white, 0.7, t), "eq. (7), eq. (8)");
         auto D = [](std::size_t) { return [](double c) { return 25.0 * std::exp(-(1 - c * c) / (c * c) / 0.04) / std::pow(c, 4); }; };
         agree(metal_microfacet<Spectrum>(0.1 * CI, S, D, kEq12SpecularScale),
-              metal_microfacet<RGB>(0.1 * C0, R, D, kEq12SpecularScale), "eq. (9)/(12), F(λ,0)");
+              metal_microfacet<RGB>(0.1 * C0, R, D, kEq12SpecularScale), "eq. (9), eq. (12), F(λ,0)");
       }
     }
   }

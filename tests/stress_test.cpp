@@ -40,7 +40,6 @@
 #include "shading/models/phong.hpp"
 #include "shading/models/translucency.hpp"
 #include "spectral/spectral_grid.hpp"
-#include "stress_scale.hpp"
 
 namespace specshade {
 namespace {
@@ -477,18 +476,15 @@ StressResult run_stress(std::uint64_t seed, int scenarios, bool huge) {
 
 TEST(Stress, PhysicallyScaledInputsGiveFiniteResults) {
   const auto start = std::chrono::steady_clock::now();
-  // 150000 scenarios (times SPECSHADE_STRESS_SCALE), each at least 20 evaluations.
-  const int scenarios = test_support::scaled_count(150000);
-  const StressResult r = run_stress(20240611, scenarios, false);
+  const StressResult r = run_stress(20240611, 150000, false);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("[ measured ] %lld stress evaluations, %lld non-finite (%.2f s, %d scenarios)\n",
-              static_cast<long long>(r.tally.evaluations), static_cast<long long>(r.tally.non_finite), seconds,
-              scenarios);
+  std::printf("[ measured ] %lld stress evaluations, %lld non-finite (%.2f s)\n",
+              static_cast<long long>(r.tally.evaluations), static_cast<long long>(r.tally.non_finite), seconds);
   std::printf("[ measured ] largest |result| %.3g, largest G/(N·V) %.3g; float storage: max relative rounding %.3g "
               "(2^-24 = %.3g), %lld overflows, %lld violations\n",
               r.max_abs, r.max_attenuation, r.rounding.max_relative, 0x1p-24,
               static_cast<long long>(r.rounding.overflow), static_cast<long long>(r.rounding.violations));
-  EXPECT_GE(r.tally.evaluations, 20LL * scenarios);  // 3 million at full scale
+  EXPECT_GE(r.tally.evaluations, 3000000);
   EXPECT_EQ(r.tally.non_finite, 0) << r.tally.first;
   EXPECT_EQ(r.violations.count, 0) << r.violations.report();
   EXPECT_LE(r.rounding.max_relative, 0x1p-24);
@@ -498,7 +494,7 @@ TEST(Stress, PhysicallyScaledInputsGiveFiniteResults) {
 }
 
 TEST(Stress, HugeInputsSaturateButNeverGiveNaN) {
-  const StressResult r = run_stress(777, test_support::scaled_count(40000), true);
+  const StressResult r = run_stress(777, 40000, true);
   std::printf("[ measured ] %lld stress evaluations with intensities 1e300 and raw m = 1e-150 lobes: %lld non-finite "
               "(%lld NaN; +Inf is saturation)\n",
               static_cast<long long>(r.tally.evaluations), static_cast<long long>(r.tally.non_finite),
@@ -567,8 +563,7 @@ TEST(Stress, SpectralSampleIsFiniteAndMatchesRGB) {
     for (int i = 0; i < grid.size(); ++i) s[i] = scale * in.uniform();
     return s;
   };
-  const int samples = test_support::scaled_count(4000);
-  for (int i = 0; i < samples; ++i) {
+  for (int i = 0; i < 4000; ++i) {
     Scenario s;
     make_scenario(in, s, false);
     const double scale = in.pick(std::array<double, 5>{0.0, kDenormal, 1.0, 1e3, 1e6});
@@ -619,7 +614,7 @@ TEST(Stress, AnalyticLimits) {
   const RGB C0(0.7, 0.4, 0.1), white(1, 1, 1), behind(0.2, 0.9, 0.3);
   Inputs in(5);
 
-  // W = 1 at cos δ = 1: exactly white (eq. (3)/(4)); far from it (cos δ = 0, n > 0) the diffuse C̄_1.
+  // W = 1 at cos δ = 1: exactly white (eq. (3), eq. (4)); far from it (cos δ = 0, n > 0) the diffuse C̄_1.
   for (const Eigen::Vector3d& L : {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0.6, 0, 0.8)}) {
     ShadingGeometry g = ShadingGeometry::from_directions(N, L, N);
     g.cos_delta = 1.0;  // the highlight centre itself

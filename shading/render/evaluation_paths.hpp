@@ -42,7 +42,7 @@ struct RGBShading {
   void filter(Value& behind_value, std::size_t i) const { behind_value *= p.objects[i].transmission_rgb; }
   Value fresnel_light(std::size_t i, std::size_t e, double cos_theta, FresnelModel model) const {
     const ObjectTerms<RGB>& t = p.objects[i].rgb;
-    if (model == FresnelModel::Schlick) return t.object_light[e] + (t.light[e] - t.object_light[e]) * std::pow(1.0 - cos_theta, 5);
+    if (model == FresnelModel::Schlick) return fresnel_schlick_colour(cos_theta, t.object_light[e], t.light[e]);
     return t.object_light[e];
   }
 };
@@ -72,7 +72,7 @@ struct ExactShading {
     switch (model) {
       case FresnelModel::NormalIncidence: return o.rgb.object_light[e];
       case FresnelModel::Schlick:
-        return o.rgb.object_light[e] + (o.rgb.light[e] - o.rgb.object_light[e]) * std::pow(1.0 - cos_theta, 5);
+        return fresnel_schlick_colour(cos_theta, o.rgb.object_light[e], o.rgb.light[e]);
       case FresnelModel::ExactConductor:
       case FresnelModel::CookTorranceFromR: return o.fresnel(cos_theta, o.fresnel_output[e]);
     }

@@ -1,6 +1,6 @@
 #pragma once
-// Planning a render before any spectrum is touched (issue 5, "skip what the scene does not
-// need"): one pass of the camera rays finds which objects are seen, in which order along the
+// Planning a render before any spectrum is touched, so that what the scene does not need is
+// skipped: one pass of the camera rays finds which objects are seen, in which order along the
 // rays (chains ending at the first opaque object or the background), which lights reach the
 // visible points of each object, which filter transmissions lie in front of each object, and
 // which pixels show nothing but the background. The renderer evaluates only the active lights

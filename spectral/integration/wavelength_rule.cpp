@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
 #include <string>
 
 #include "spectral/integration/astm_e2022.hpp"
@@ -14,7 +15,7 @@ namespace specshade {
 namespace {
 
 std::string format_nm(double value) {
-  std::string s = std::to_string(value);
+  std::string s = fmt::format("{:f}", value);
   s.erase(s.find_last_not_of('0') + 1);
   if (!s.empty() && s.back() == '.') s.pop_back();
   return s;

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <fmt/format.h>
 #include <initializer_list>
 #include <map>
 #include <optional>
@@ -149,11 +150,7 @@ std::optional<double> spectral_wavelength_nm(std::string_view name) {
   return std::nullopt;
 }
 
-std::string format_nm(double nm) {
-  std::ostringstream s;
-  s << nm;
-  return s.str();
-}
+std::string format_nm(double nm) { return fmt::format("{:g}", nm); }
 
 std::string field_list(const std::vector<Field>& fields) {
   std::string list;

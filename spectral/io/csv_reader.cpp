@@ -1,5 +1,6 @@
 #include "spectral/io/csv_reader.hpp"
 
+#include <fmt/format.h>
 #include <sstream>
 #include <vector>
 
@@ -30,11 +31,7 @@ std::vector<std::string_view> split(std::string_view line, char separator) {
 }
 
 // Shortest form (%g): 3.8e-07 and 0.38, which std::to_string would print as 0.000000.
-std::string format_number(double value) {
-  std::ostringstream s;
-  s << value;
-  return s.str();
-}
+std::string format_number(double value) { return fmt::format("{:g}", value); }
 
 char detect_separator(std::string_view header) {
   for (char c : {',', ';', '\t'})
