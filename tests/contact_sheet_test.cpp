@@ -31,14 +31,16 @@ struct Box {
   int height() const { return y1 - y0 + 1; }
 };
 
-// Bounding box of the pixels equal to `colour` inside [x0, x1) x [y0, y1).
-Box find(const ImageRGB& image, const Eigen::Array3f& colour, int x0 = 0, int y0 = 0, int x1 = -1, int y1 = -1) {
+// Bounding box of the pixels inside [x0, x1) x [y0, y1) (x1, y1 < 0: to the edge) for which
+// `selected(pixel)` holds.
+template <class Predicate>
+Box box_of(const ImageRGB& image, Predicate selected, int x0, int y0, int x1, int y1) {
   if (x1 < 0) x1 = image.width();
   if (y1 < 0) y1 = image.height();
   Box box;
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x)
-      if ((image.at(x, y) == colour).all()) {
+      if (selected(image.at(x, y))) {
         box.x0 = std::min(box.x0, x);
         box.y0 = std::min(box.y0, y);
         box.x1 = std::max(box.x1, x);
@@ -48,22 +50,14 @@ Box find(const ImageRGB& image, const Eigen::Array3f& colour, int x0 = 0, int y0
   return box;
 }
 
-// Bounding box of the pixels differing from `background` (ink, anti-aliased edges included)
-// inside [x0, x1) x [y0, y1).
+// The pixels equal to `colour`.
+Box find(const ImageRGB& image, const Eigen::Array3f& colour, int x0 = 0, int y0 = 0, int x1 = -1, int y1 = -1) {
+  return box_of(image, [&](const auto& pixel) { return (pixel == colour).all(); }, x0, y0, x1, y1);
+}
+
+// The pixels differing from `background` (ink, anti-aliased edges included).
 Box ink(const ImageRGB& image, const Eigen::Array3f& background, int x0 = 0, int y0 = 0, int x1 = -1, int y1 = -1) {
-  if (x1 < 0) x1 = image.width();
-  if (y1 < 0) y1 = image.height();
-  Box box;
-  for (int y = y0; y < y1; ++y)
-    for (int x = x0; x < x1; ++x)
-      if ((image.at(x, y) != background).any()) {
-        box.x0 = std::min(box.x0, x);
-        box.y0 = std::min(box.y0, y);
-        box.x1 = std::max(box.x1, x);
-        box.y1 = std::max(box.y1, y);
-        ++box.count;
-      }
-  return box;
+  return box_of(image, [&](const auto& pixel) { return (pixel != background).any(); }, x0, y0, x1, y1);
 }
 
 // ---- Text ----
