@@ -193,6 +193,9 @@ template <class... Lambdas>
 struct Overloaded : Lambdas... {
   using Lambdas::operator()...;
 };
+// Clang 14 does not deduce aggregate template arguments (P1816) without this guide.
+template <class... Lambdas>
+Overloaded(Lambdas...) -> Overloaded<Lambdas...>;
 
 Render render_on(const RenderContext& c, const SpectralPath& path) {
   if (path.keep_spectrum && !std::holds_alternative<GridSampling>(path.sampling))
