@@ -26,13 +26,14 @@ Eigen::Vector3d CIE_RGB_to_Lab(const Eigen::Array3d& RGB, const Eigen::Vector3d&
   return XYZ_to_Lab(XYZ, white_XYZ);
 }
 
-DeltaEImage delta_E00_image(const ImageRGB& reference_CIE_RGB, const ImageRGB& test_CIE_RGB,
-                            const Eigen::Vector3d& white_XYZ) {
+DeltaEImage delta_E00_image(const ImageRGB& reference_CIE_RGB, const Eigen::Vector3d& reference_white_XYZ,
+                            const ImageRGB& test_CIE_RGB, const Eigen::Vector3d& test_white_XYZ) {
   if (reference_CIE_RGB.width() != test_CIE_RGB.width() || reference_CIE_RGB.height() != test_CIE_RGB.height())
     throw InvalidArgument("delta_E00_image: the reference is " + std::to_string(reference_CIE_RGB.width()) + " x " +
                           std::to_string(reference_CIE_RGB.height()) + " pixels but the test image is " +
                           std::to_string(test_CIE_RGB.width()) + " x " + std::to_string(test_CIE_RGB.height()));
-  check_white(white_XYZ);
+  check_white(reference_white_XYZ);
+  check_white(test_white_XYZ);
   const Eigen::Matrix3d M = rgb_colour_space("cie-rgb").RGB_to_XYZ;
   DeltaEImage result;
   const std::size_t n = reference_CIE_RGB.pixel_count();
@@ -46,9 +47,14 @@ DeltaEImage delta_E00_image(const ImageRGB& reference_CIE_RGB, const ImageRGB& t
       ++result.non_finite_count;
       continue;
     }
-    result.delta_E[i] = delta_E_CIE2000(XYZ_to_Lab(M * a, white_XYZ), XYZ_to_Lab(M * b, white_XYZ));
+    result.delta_E[i] = delta_E_CIE2000(XYZ_to_Lab(M * a, reference_white_XYZ), XYZ_to_Lab(M * b, test_white_XYZ));
   }
   return result;
+}
+
+DeltaEImage delta_E00_image(const ImageRGB& reference_CIE_RGB, const ImageRGB& test_CIE_RGB,
+                            const Eigen::Vector3d& white_XYZ) {
+  return delta_E00_image(reference_CIE_RGB, white_XYZ, test_CIE_RGB, white_XYZ);
 }
 
 }  // namespace specshade

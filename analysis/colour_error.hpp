@@ -34,4 +34,10 @@ struct DeltaEImage {
 DeltaEImage delta_E00_image(const ImageRGB& reference_CIE_RGB, const ImageRGB& test_CIE_RGB,
                             const Eigen::Vector3d& white_XYZ);
 
+// The same with each image's CIELAB relative to its own white: the difference an observer
+// adapted to each image's white sees (compare's "adapted" ΔE00; the CIELAB von Kries-type
+// normalisation by the white is the adaptation).
+DeltaEImage delta_E00_image(const ImageRGB& reference_CIE_RGB, const Eigen::Vector3d& reference_white_XYZ,
+                            const ImageRGB& test_CIE_RGB, const Eigen::Vector3d& test_white_XYZ);
+
 }  // namespace specshade

@@ -1,16 +1,35 @@
 #include "analysis/comparison.hpp"
 
 #include <chrono>
+#include <cstdint>
+
+#include "analysis/adopted_white.hpp"
 
 namespace specshade {
 
 namespace {
 
-ErrorSplit split(std::string name, std::string reference, std::string test, const Render& a, const Render& b) {
-  ErrorSplit s{std::move(name), std::move(reference), std::move(test), {}, {}};
-  s.delta_E00 = delta_E00_image(a.cie_rgb, b.cie_rgb, cie_rgb_display_white_XYZ()).delta_E;
-  s.statistics = error_statistics(s.delta_E00, a.coverage);
-  return s;
+ErrorMeasure measure(const Scene& scene, const Render& a, const Eigen::Vector3d& white_a, const Render& b,
+                     const Eigen::Vector3d& white_b) {
+  ErrorMeasure m;
+  m.reference_white_XYZ = white_a;
+  m.test_white_XYZ = white_b;
+  m.delta_E00 = delta_E00_image(a.cie_rgb, white_a, b.cie_rgb, white_b).delta_E;
+  m.statistics = error_statistics(m.delta_E00, a.coverage);
+  std::vector<std::uint8_t> in_front(a.front_object.size());
+  for (std::size_t object = 0; object < scene.objects.size(); ++object) {
+    for (std::size_t i = 0; i < in_front.size(); ++i) in_front[i] = a.front_object[i] == static_cast<std::int32_t>(object);
+    m.per_object.push_back(error_statistics(m.delta_E00, in_front));
+  }
+  return m;
+}
+
+// reference and test rendered on the paths named; their adapted whites follow from the paths.
+ErrorSplit split(const Scene& scene, std::string name, std::string reference, std::string test, const Render& a,
+                 const RenderPath& path_a, const Render& b, const RenderPath& path_b) {
+  const Eigen::Vector3d display_white = cie_rgb_display_white_XYZ();
+  return {std::move(name), std::move(reference), std::move(test), measure(scene, a, display_white, b, display_white),
+          measure(scene, a, render_white_XYZ(scene, path_a), b, render_white_XYZ(scene, path_b))};
 }
 
 Render timed_render(const Scene& scene, const RenderOptions& options, double& seconds) {
@@ -33,11 +52,13 @@ SceneComparison compare_scene(const Scene& scene, RGBLights assumption) {
   rgb_options.path = RGBPath{RGBLights::Actual};
   Render rgb_actual = assumption == RGBLights::Actual ? rgb_assumed : render(scene, rgb_options);
   const std::string assumed = "rgb (" + to_string(assumption) + " lights)";
-  ErrorSplit total = split("spectral vs " + assumed, "spectral", assumed, spectral, rgb_assumed);
-  ErrorSplit lights = split("light assumption: rgb (actual lights) vs " + assumed, "rgb (actual lights)", assumed,
-                            rgb_actual, rgb_assumed);
-  ErrorSplit products = split("spectral products: spectral vs rgb (actual lights)", "spectral", "rgb (actual lights)",
-                              spectral, rgb_actual);
+  const RenderPath spectral_path = SpectralPath{}, assumed_path = RGBPath{assumption}, actual_path = RGBPath{RGBLights::Actual};
+  ErrorSplit total = split(scene, "spectral vs " + assumed, "spectral", assumed, spectral, spectral_path, rgb_assumed,
+                           assumed_path);
+  ErrorSplit lights = split(scene, "light assumption: rgb (actual lights) vs " + assumed, "rgb (actual lights)", assumed,
+                            rgb_actual, actual_path, rgb_assumed, assumed_path);
+  ErrorSplit products = split(scene, "spectral products: spectral vs rgb (actual lights)", "spectral",
+                              "rgb (actual lights)", spectral, spectral_path, rgb_actual, actual_path);
   return {std::move(spectral), std::move(rgb_assumed), std::move(rgb_actual), assumption, std::move(total),
           std::move(lights), std::move(products), scene_approximations(scene, assumption), seconds_spectral, seconds_rgb};
 }

@@ -4,6 +4,7 @@
 #include <utility>
 #include <vector>
 
+#include "analysis/adopted_white.hpp"
 #include "image/contact_sheet.hpp"
 
 namespace specshade {
@@ -21,13 +22,14 @@ std::vector<Eigen::Array3d> pixels_of(const ImageRGB& image) {
 
 ImageRGB displayed_image(const DisplayedRender& shown) { return display_values(shown.image); }
 
-DisplayedRender display_render(const ImageRGB& cie_rgb, const DisplaySettings& settings) {
+DisplayedRender display_render(const ImageRGB& cie_rgb, const Scene& scene, const DisplaySettings& settings) {
   const auto pixels = pixels_of(cie_rgb);
   if (settings.mode == DisplayMode::Paper) {
     auto q = display_paper(pixels, cie_rgb.width(), cie_rgb.height(), settings.levels);
     return {std::move(q.image), q.clipped_pixels};
   }
-  auto d = display_colorimetric(pixels, cie_rgb.width(), cie_rgb.height(), settings.display);
+  auto d = display_colorimetric(pixels, cie_rgb.width(), cie_rgb.height(), settings.display, settings.adaptation, false,
+                                adopted_white_XYZ(scene, settings.adopted_white));
   return {std::move(d.image), d.out_of_gamut_pixels};
 }
 
@@ -38,7 +40,7 @@ FigureSheet render_figure_sheet(const PaperFigure& figure, const RenderOptions& 
   std::size_t clipped = 0;
   for (const FigureTile& tile : figure.tiles) {
     Render r = render(tile.scene, options);
-    const DisplayedRender shown = display_render(r.cie_rgb, settings);
+    const DisplayedRender shown = display_render(r.cie_rgb, tile.scene, settings);
     clipped += shown.clipped_pixels;
     display_tiles.push_back(displayed_image(shown));
     linear_tiles.push_back(std::move(r.cie_rgb));

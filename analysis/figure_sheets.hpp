@@ -17,6 +17,11 @@ struct DisplaySettings {
   DisplayMode mode = DisplayMode::Paper;
   int levels = 32;              // paper mode: levels per channel (5 bits)
   std::string display = "srgb"; // colorimetric mode: the OCIO display
+  // Colorimetric mode: the white the viewer is adapted to, "light" (each scene's main light)
+  // or an illuminant name (adopted_white.hpp), and the chromatic adaptation that takes it to
+  // the display's white.
+  std::string adopted_white = "light";
+  ChromaticAdaptation adaptation = ChromaticAdaptation::Bradford;
 };
 
 struct DisplayedRender {
@@ -24,7 +29,8 @@ struct DisplayedRender {
   std::size_t clipped_pixels = 0;  // paper: clipped to 0…N−1; colorimetric: outside the display gamut
 };
 
-DisplayedRender display_render(const ImageRGB& cie_rgb, const DisplaySettings& settings);
+// A render of `scene` shown through settings (the scene gives the adopted white "light").
+DisplayedRender display_render(const ImageRGB& cie_rgb, const Scene& scene, const DisplaySettings& settings);
 
 // The display bytes as an image of values 0…1 (for composing and for reports).
 ImageRGB displayed_image(const DisplayedRender& shown);

@@ -42,7 +42,17 @@ struct BenchOptions {
   int width = 0, height = 0, figure_tile = 160;
   std::size_t repeats = 5;
   int threads = 0;
+  bool quick = false;
 };
+
+// --quick: a first look in seconds — one timed run per method, small renders.
+void apply_quick(BenchOptions& o, bool width_given, bool height_given, bool tile_given, bool repeats_given) {
+  if (!o.quick) return;
+  if (!repeats_given) o.repeats = 1;
+  if (!tile_given) o.figure_tile = 48;
+  if (!width_given) o.width = 96;
+  if (!height_given) o.height = 60;
+}
 
 // Batch conversion against the plain product in the same run.
 struct BatchRow {
@@ -179,18 +189,35 @@ Command add_bench_command(CLI::App& app) {
   sub->add_option("--json", o->json, "Write every table as JSON");
   sub->add_option("--report", o->report, "Directory for an HTML report with the Pareto plots (created if missing)");
   sub->add_option("--tolerance", o->tolerances, "ΔE00 tolerances (on the max) to pick the fastest method for")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   sub->add_option("--sections", o->sections, "Which to run: batch, colorchecker, figures, scenes")
       ->check(CLI::IsMember({"batch", "colorchecker", "figures", "scenes"}))
-      ->delimiter(',');
-  sub->add_option("--width", o->width, "Scene renders: width in pixels (default: the scene's)")->check(CLI::Range(8, 4096));
-  sub->add_option("--height", o->height, "Scene renders: height in pixels (default: the scene's)")->check(CLI::Range(8, 4096));
-  sub->add_option("--figure-tile", o->figure_tile, "Figures: tile size in pixels")->check(CLI::Range(8, 1024))->capture_default_str();
-  sub->add_option("--repeats", o->repeats, "Timed renders per method (the median is reported)")
-      ->check(CLI::Range(1, 1000))
+      ->delimiter(',')
       ->capture_default_str();
+  auto* width = sub->add_option("--width", o->width, "Scene renders: width in pixels (0: the scene's)")
+                    ->check(CLI::Range(0, 4096))
+                    ->capture_default_str();
+  auto* height = sub->add_option("--height", o->height, "Scene renders: height in pixels (0: the scene's)")
+                     ->check(CLI::Range(0, 4096))
+                     ->capture_default_str();
+  auto* tile = sub->add_option("--figure-tile", o->figure_tile, "Figures: tile size in pixels")
+                   ->check(CLI::Range(8, 1024))
+                   ->capture_default_str();
+  auto* repeats = sub->add_option("--repeats", o->repeats, "Timed renders per method (the median is reported)")
+                      ->check(CLI::Range(1, 1000))
+                      ->capture_default_str();
   sub->add_option("--threads", o->threads, "Render threads (0: all cores)")->check(CLI::Range(0, 256))->capture_default_str();
-  return {sub, [o](std::ostream& out, std::ostream& err) {
+  sub->add_flag("--quick", o->quick,
+                "A first look: 1 repeat, scenes at 96 x 60, figure tiles of 48 px (options given explicitly still apply)");
+  return {sub, [o, width, height, tile, repeats](std::ostream& out, std::ostream& err) {
+            apply_quick(*o, width->count() > 0, height->count() > 0, tile->count() > 0, repeats->count() > 0);
+            if ((o->width > 0 && o->width < 8) || (o->height > 0 && o->height < 8))
+              throw InvalidArgument("--width/--height: at least 8 pixels (or 0 for the scene's own size)");
+            const auto bench_start = std::chrono::steady_clock::now();
+            const auto elapsed = [&] {
+              return fmt::format("{:.1f} s", std::chrono::duration<double>(std::chrono::steady_clock::now() - bench_start).count());
+            };
             auto has = [&](const char* s) { return std::find(o->sections.begin(), o->sections.end(), s) != o->sections.end(); };
             if (!o->json.empty()) check_output_file("--json", o->json);
             if (!o->report.empty()) check_output_directory("--report", o->report);
@@ -208,7 +235,7 @@ Command add_bench_command(CLI::App& app) {
                                  "1 nm brute force. Points on the drawn front are Pareto-optimal: no other method is "
                                  "both faster and more accurate.");
             if (has("batch")) {
-              err << "specshade bench: batch conversion\n";
+              err << "specshade bench: batch conversion (at " << elapsed() << ")\n";
               const auto rows = run_batch();
               out << "\n## Batch tristimulus conversion, 20000 spectra (median of 15, same run as the plain product)\n";
               out << fmt::format("{:<14} {:>6} {:>14} {:>14} {:>10}\n", "method", "bands", "spectra/s", "plain /s", "time ratio");
@@ -226,13 +253,14 @@ Command add_bench_command(CLI::App& app) {
             std::vector<Table> tables;
             if (has("colorchecker"))
               for (const char* light : {"D65", "A", "F2", "F11"}) {
-                err << "specshade bench: ColorChecker under " << light << "\n";
+                err << "specshade bench: ColorChecker under " << light << " (at " << elapsed() << ")\n";
                 tables.push_back({std::string("ColorChecker (24 patches) under ") + light, "ns/spectrum",
                                   evaluate_colorchecker_methods(illuminant(light))});
               }
             if (has("scenes"))
               for (std::size_t s = 0; s < scenes.size(); ++s) {
-                err << "specshade bench: scene " << o->scenes[s] << "\n";
+                err << "specshade bench: scene " << o->scenes[s] << " (" << s + 1 << " of " << scenes.size() << ", at "
+                    << elapsed() << ")\n";
                 tables.push_back({"scene " + std::filesystem::path(o->scenes[s]).filename().string() +
                                       fmt::format(" ({} x {})", o->width > 0 ? o->width : scenes[s].width,
                                                   o->height > 0 ? o->height : scenes[s].height),
@@ -262,12 +290,16 @@ Command add_bench_command(CLI::App& app) {
               report.add_table({"max ΔE00 tolerance", "fastest method meeting it", t.unit, "its max ΔE00"}, pick_cells);
             }
             if (has("figures")) {
-              err << "specshade bench: paper figures\n";
+              err << "specshade bench: paper figures (at " << elapsed() << ")\n";
               out << "\n## Paper figures: exact path against the RGB shortcut (all tiles, " << o->figure_tile << " px)\n";
               out << fmt::format("{:<8} {:>8} {:>12} {:>12} {:>12} {:>10} {:>12} {:>12}\n", "figure", "pixels", "rgb ns/px",
                                  "exact ns/px", "1 nm ns/px", "exact/rgb", "exact dE max", "rgb dE max");
               std::vector<std::vector<std::string>> cells;
-              for (const PaperFigure& f : paper_figures(o->figure_tile)) {
+              const std::vector<PaperFigure> figures = paper_figures(o->figure_tile);
+              for (std::size_t index = 0; index < figures.size(); ++index) {
+                const PaperFigure& f = figures[index];
+                err << "specshade bench: " << f.id << " (" << index + 1 << " of " << figures.size() << ", at " << elapsed()
+                    << ")\n";
                 const FigurePathRow r = evaluate_figure_paths(f, settings);
                 out << fmt::format("{:<8} {:>8} {:>12.4g} {:>12.4g} {:>12.4g} {:>10.3f} {:>12.3g} {:>12.3g}\n", r.figure, r.pixels,
                                    r.rgb_ns_per_pixel, r.exact_ns_per_pixel, r.brute_force_1nm_ns_per_pixel, r.exact_over_rgb,

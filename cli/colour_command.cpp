@@ -133,12 +133,14 @@ Command add_colour_command(CLI::App& app) {
             settings.space = o->space;
             settings.adaptation = parse_chromatic_adaptation(o->adaptation);
             settings.emissive = o->emissive;
-            const auto light = load_illuminant(o->illuminant, o->illuminant_column);
+            std::vector<std::string> file_warnings;
+            const auto light = load_illuminant(o->illuminant, o->illuminant_column, &file_warnings);
             const ColourCalculator calculator(light, settings);
             // Without --emissive the samples are reflectances: values outside [0, 1] warn.
             std::vector<std::string> warnings;
             const auto samples = load_samples(o->files.empty() ? std::vector<std::string>{"colorchecker"} : o->files,
-                                              o->emissive ? nullptr : &warnings);
+                                              o->emissive ? nullptr : &warnings, &file_warnings);
+            for (const auto& warning : file_warnings) err << "specshade: warning: " << warning << "\n";
             for (const auto& warning : warnings)
               err << "specshade: warning: " << warning << "; read as reflectances (use --emissive for light sources), "
                   << "used as given\n";

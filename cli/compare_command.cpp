@@ -1,5 +1,6 @@
-// `specshade compare SCENE --report OUT_DIR [--json METRICS.json]`: the scene on both paths,
-// ΔE00 pixel by pixel, in a self-contained HTML report.
+// `specshade compare SCENE --report OUT_DIR [--json METRICS.json] [--exr DIR]`: the scene on
+// both paths, ΔE00 pixel by pixel, absolute and adapted (analysis/comparison.hpp), in a
+// self-contained HTML report.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -8,12 +9,16 @@
 #include <nlohmann/json.hpp>
 
 #include "image/atomic_write.hpp"
+#include "image/exr_io.hpp"
 #include "cli/commands.hpp"
+#include "cli/display_options.hpp"
+#include "cli/output_chromaticities.hpp"
 #include "cli/output_paths.hpp"
 #include "analysis/comparison.hpp"
 #include "analysis/figure_sheets.hpp"
 #include "report/heat_map.hpp"
 #include "report/html_report.hpp"
+#include "report/nice_numbers.hpp"
 #include "shading/scene/scene_json.hpp"
 #include "report/svg_plot.hpp"
 #include "spectral/errors.hpp"
@@ -26,24 +31,54 @@ struct CompareOptions {
   std::string scene;
   std::string report;
   std::string json;
+  std::string exr;
   std::string lights = "white";
+  double scale = 10.0;
+  bool auto_scale = false;
+  DisplayOptions display{"colorimetric"};
 };
 
 std::string number(double v) { return fmt::format("{:.4g}", v); }
 
-nlohmann::json metrics(const ErrorSplit& s) {
-  const auto& st = s.statistics;
-  return {{"reference", s.reference},
-          {"test", s.test},
-          {"dE00", {{"mean", st.mean}, {"median", st.median}, {"p95", st.p95}, {"max", st.max}}},
+nlohmann::json statistics_json(const ErrorStatistics& st) {
+  return {{"dE00", {{"mean", st.mean}, {"median", st.median}, {"p95", st.p95}, {"max", st.max}}},
           {"pixels", st.count},
           {"pixels_above_1", static_cast<std::size_t>(std::llround(st.share_above_1 * static_cast<double>(st.count)))},
           {"share_above_1", st.share_above_1}};
 }
 
-std::vector<std::string> row(const ErrorSplit& s) {
-  const auto& st = s.statistics;
-  return {s.name, number(st.mean), number(st.median), number(st.p95), number(st.max), fmt::format("{:.2f} %", 100 * st.share_above_1)};
+nlohmann::json white_json(const Eigen::Vector3d& XYZ) { return {XYZ.x(), XYZ.y(), XYZ.z()}; }
+
+nlohmann::json measure_json(const ErrorMeasure& m, const Scene& scene) {
+  nlohmann::json j = statistics_json(m.statistics);
+  j["reference_white_XYZ"] = white_json(m.reference_white_XYZ);
+  j["test_white_XYZ"] = white_json(m.test_white_XYZ);
+  nlohmann::json objects = nlohmann::json::array();
+  for (std::size_t i = 0; i < m.per_object.size(); ++i) {
+    nlohmann::json o = statistics_json(m.per_object[i]);
+    o["object"] = scene.objects[i].name;
+    objects.push_back(std::move(o));
+  }
+  j["per_object"] = std::move(objects);
+  return j;
+}
+
+// Today's keys are the absolute difference; "adapted" holds the same for the adapted one.
+nlohmann::json metrics(const ErrorSplit& s, const Scene& scene) {
+  nlohmann::json j = measure_json(s.absolute, scene);
+  j["reference"] = s.reference;
+  j["test"] = s.test;
+  j["adapted"] = measure_json(s.adapted, scene);
+  return j;
+}
+
+std::vector<std::string> row(const std::string& name, const std::string& white, const ErrorStatistics& st) {
+  return {name, white, number(st.mean), number(st.median), number(st.p95), number(st.max),
+          fmt::format("{:.2f} %", 100 * st.share_above_1)};
+}
+
+std::string xy_text(const Eigen::Vector3d& XYZ) {
+  return fmt::format("x {:.4f}, y {:.4f}", XYZ.x() / XYZ.sum(), XYZ.y() / XYZ.sum());
 }
 
 std::vector<double> covered(const std::vector<double>& values, const std::vector<std::uint8_t>& mask) {
@@ -53,40 +88,101 @@ std::vector<double> covered(const std::vector<double>& values, const std::vector
   return out;
 }
 
-void write_report(const std::string& directory, const std::string& scene_path, const Scene& scene, const SceneComparison& c) {
+std::size_t count_above(const std::vector<double>& values, const std::vector<std::uint8_t>& mask, double scale) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < values.size(); ++i) n += mask[i] && values[i] > scale ? 1 : 0;
+  return n;
+}
+
+// The colour-bar scale: fixed (default 10 ΔE00), or with --auto-scale the round number at or
+// above the largest ΔE00 of the three comparisons.
+double map_scale(const CompareOptions& o, const SceneComparison& c) {
+  if (!o.auto_scale) return o.scale;
+  double worst = 0.0;
+  for (const ErrorSplit* s : {&c.total, &c.light_assumption, &c.spectral_products})
+    worst = std::max({worst, s->absolute.statistics.max, s->adapted.statistics.max});
+  return worst > 0.0 ? nice_number(worst, false) : 1.0;
+}
+
+ReportImage delta_E_map(const ErrorMeasure& m, const Scene& scene, const std::vector<std::uint8_t>& coverage,
+                        double scale, const std::string& caption) {
+  const std::size_t above = count_above(m.delta_E00, coverage, scale);
+  return report_image(heat_map_with_colour_bar(m.delta_E00, scene.width, scene.height, scale, "ΔE00"),
+                      fmt::format("{}; 0 to {}{}", caption, number(scale),
+                                  above == 0 ? std::string() : fmt::format(", {} pixels above, shown at {}", above, number(scale))));
+}
+
+void write_report(const std::string& directory, const std::string& scene_path, const Scene& scene,
+                  const SceneComparison& c, const CompareOptions& o) {
   HtmlReport report("specshade compare: " + std::filesystem::path(scene_path).filename().string());
-  report.add_paragraph("The scene rendered on the spectral path (S(λ) per pixel, every light with its own spectrum) "
-                       "and on the paper's RGB shortcut with " + to_string(c.assumption) +
-                       " lights, compared pixel by pixel with CIEDE2000 on the normalised CIE RGB values "
-                       "(CIELAB relative to the display white E). Images are shown in sRGB through OpenColorIO.");
-  DisplaySettings display;
-  display.mode = DisplayMode::Colorimetric;
-  const double scale = std::max(1.0, std::ceil(c.total.statistics.max));
-  report.add_side_by_side({report_image(displayed_image(display_render(c.spectral.cie_rgb, display)), "spectral (reference)"),
-                           report_image(displayed_image(display_render(c.rgb_assumed.cie_rgb, display)),
-                                        "RGB shortcut (" + to_string(c.assumption) + " lights)"),
-                           report_image(heat_map_with_colour_bar(c.total.delta_E00, scene.width, scene.height, scale, "dE00"),
-                                        "ΔE00, 0 to " + number(scale))});
-  SvgPlotStyle style;
-  style.title = "ΔE00 of the covered pixels";
-  style.x_label = "ΔE00";
-  style.y_label = "pixels";
-  report.add_svg(svg_histogram(covered(c.total.delta_E00, c.spectral.coverage), 40, scale, style));
+  const DisplaySettings display = display_settings(o.display, scene.levels);
+  report.add_paragraph(
+      "The scene rendered on the spectral path (S(λ) per pixel, every light with its own spectrum) and on the "
+      "paper's RGB shortcut with " + to_string(c.assumption) +
+      " lights, compared pixel by pixel with CIEDE2000 on the normalised CIE RGB values, two ways. "
+      "Absolute: both renders in CIELAB relative to one white, the display white E — the difference of the two "
+      "images as numbers, which counts the colour of a non-white light where one render has it and the other not. "
+      "Adapted: each render relative to the white of what it renders (the spectral render to the main light's "
+      "white, the RGB render under white lights to E) — the error an observer adapted to each image would see.");
+  const std::string shown =
+      display.mode == DisplayMode::Paper
+          ? "Shown on the paper's display (normalised CIE RGB on the device primaries)."
+          : "Shown in sRGB through OpenColorIO, both adapted from the same white (" + display.adopted_white +
+                ", " + to_string(display.adaptation) + ") to D65, so they differ on screen as they do absolutely.";
+  report.add_paragraph(shown);
+  report.add_side_by_side({report_image(displayed_image(display_render(c.spectral.cie_rgb, scene, display)), "spectral (reference)"),
+                           report_image(displayed_image(display_render(c.rgb_assumed.cie_rgb, scene, display)),
+                                        "RGB shortcut (" + to_string(c.assumption) + " lights)")});
+  const double scale = map_scale(o, c);
+  const std::vector<std::uint8_t>& coverage = c.spectral.coverage;
+  for (const ErrorSplit* s : {&c.total, &c.light_assumption, &c.spectral_products}) {
+    report.add_heading("ΔE00: " + s->name);
+    report.add_side_by_side({delta_E_map(s->absolute, scene, coverage, scale, "absolute (white E)"),
+                             delta_E_map(s->adapted, scene, coverage, scale, "adapted (each render's own white)")});
+  }
+  report.add_heading("Distribution (covered pixels)");
+  for (const auto& [measure, label] : {std::pair{&c.total.absolute, "absolute"}, std::pair{&c.total.adapted, "adapted"}}) {
+    SvgPlotStyle style;
+    style.title = std::string("ΔE00 of the covered pixels, ") + label + ": " + c.total.name;
+    style.x_label = "ΔE00";
+    style.y_label = "pixels (log)";
+    style.log_y = true;  // the bin at 0 would swamp the rest on a linear axis
+    const double histogram_max = std::max(scale, nice_number(std::max(measure->statistics.max, 1e-9), false));
+    report.add_svg(svg_histogram(covered(measure->delta_E00, coverage), 40, histogram_max, style));
+  }
   report.add_heading("Statistics (covered pixels)");
-  report.add_table({"comparison", "mean", "median", "p95", "max", "> 1 ΔE00"},
-                   {row(c.total), row(c.light_assumption), row(c.spectral_products)});
+  std::vector<std::vector<std::string>> rows;
+  for (const ErrorSplit* s : {&c.total, &c.light_assumption, &c.spectral_products}) {
+    rows.push_back(row(s->name, "absolute: E", s->absolute.statistics));
+    rows.push_back(row("", "adapted: " + xy_text(s->adapted.reference_white_XYZ) + " / " + xy_text(s->adapted.test_white_XYZ),
+                       s->adapted.statistics));
+  }
+  report.add_table({"comparison", "white (reference / test)", "mean", "median", "p95", "max", "> 1 ΔE00"}, rows);
+  report.add_heading("Per object: " + c.total.name);
+  std::vector<std::vector<std::string>> object_rows;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const ErrorStatistics& a = c.total.absolute.per_object[i];
+    const ErrorStatistics& b = c.total.adapted.per_object[i];
+    object_rows.push_back({scene.objects[i].name, std::to_string(a.count), number(a.mean), number(a.p95), number(a.max),
+                           number(b.mean), number(b.p95), number(b.max)});
+  }
+  report.add_table({"object", "pixels in front", "absolute mean", "absolute p95", "absolute max", "adapted mean",
+                    "adapted p95", "adapted max"},
+                   object_rows);
   report.add_heading("Which approximation causes the error");
   if (c.approximations.empty()) {
     report.add_paragraph("None: every λ-dependent factor of this scene is one light spectrum times one material "
                          "spectrum, so eq. (1) → (2) is exact and the RGB path equals the spectral one to rounding "
-                         "(max ΔE00 " + number(c.total.statistics.max) + ").");
+                         "(max ΔE00 " + number(c.total.absolute.statistics.max) + ").");
   } else {
-    std::vector<std::vector<std::string>> rows;
-    for (const auto& a : c.approximations) rows.push_back({a.name, a.description});
-    report.add_table({"approximation", "where"}, rows);
-    report.add_paragraph("The light assumption alone accounts for a mean ΔE00 of " + number(c.light_assumption.statistics.mean) +
-                         "; the spectral products that no RGB light choice captures (Fresnel per wavelength, filters) for " +
-                         number(c.spectral_products.statistics.mean) + ".");
+    std::vector<std::vector<std::string>> approximation_rows;
+    for (const auto& a : c.approximations) approximation_rows.push_back({a.name, a.description});
+    report.add_table({"approximation", "where"}, approximation_rows);
+    report.add_paragraph("The light assumption alone accounts for a mean ΔE00 of " +
+                         number(c.light_assumption.absolute.statistics.mean) + " absolute, " +
+                         number(c.light_assumption.adapted.statistics.mean) +
+                         " adapted; the spectral products that no RGB light choice captures (Fresnel per wavelength, "
+                         "filters) for " + number(c.spectral_products.absolute.statistics.mean) + ".");
   }
   report.add_heading("Settings");
   std::vector<std::vector<std::string>> settings{
@@ -94,15 +190,39 @@ void write_report(const std::string& directory, const std::string& scene_path, c
       {"image", fmt::format("{} × {}", scene.width, scene.height)},
       {"wavelengths", scene.wavelengths.to_string()},
       {"RGB light assumption", to_string(c.assumption)},
+      {"display", display.mode == DisplayMode::Paper ? "paper" : "colorimetric sRGB, adopted white " + display.adopted_white + ", " + to_string(display.adaptation)},
+      {"ΔE00 map scale", o.auto_scale ? "automatic: " + number(scale) : number(scale)},
       {"render time", fmt::format("spectral {:.3f} s, rgb {:.3f} s", c.seconds_spectral, c.seconds_rgb)}};
   for (std::size_t e = 0; e < scene.lights.size(); ++e)
     settings.push_back({"light " + std::to_string(e),
                         fmt::format("{}, a = {}, direction ({:.3f}, {:.3f}, {:.3f})", scene.lights[e].spectrum_name,
                                     scene.lights[e].weight, scene.lights[e].direction.x(), scene.lights[e].direction.y(),
                                     scene.lights[e].direction.z())});
-  for (const auto& o : scene.objects) settings.push_back({"object " + o.name, o.material.description});
+  for (const auto& object : scene.objects) settings.push_back({"object " + object.name, object.material.description});
   report.add_table({"setting", "value"}, settings);
   report.write((std::filesystem::path(directory) / "index.html").string());
+}
+
+std::vector<float> as_float(const std::vector<double>& values) { return {values.begin(), values.end()}; }
+
+// --exr DIR: the two renders (linear CIE 1931 RGB) and every ΔE00 map as float OpenEXR.
+std::vector<std::string> write_exrs(const std::string& directory, const Scene& scene, const SceneComparison& c) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> written;
+  const auto path = [&](const std::string& name) { return (fs::path(directory) / name).string(); };
+  write_exr_rgb(path("spectral.exr"), c.spectral.cie_rgb, ExrPixelType::Float, CIE_RGB_chromaticities());
+  written.push_back(path("spectral.exr"));
+  write_exr_rgb(path("rgb.exr"), c.rgb_assumed.cie_rgb, ExrPixelType::Float, CIE_RGB_chromaticities());
+  written.push_back(path("rgb.exr"));
+  for (const auto& [s, key] : {std::pair{&c.total, "spectral_vs_rgb"}, std::pair{&c.light_assumption, "light_assumption"},
+                               std::pair{&c.spectral_products, "spectral_products"}})
+    for (const auto& [m, kind] : {std::pair{&s->absolute, "absolute"}, std::pair{&s->adapted, "adapted"}}) {
+      const std::string name = fmt::format("dE00_{}_{}.exr", key, kind);
+      write_exr_scalar(path(name), as_float(m->delta_E00), scene.width, scene.height,
+                       fmt::format("CIEDE2000, {}, {}", s->name, kind));
+      written.push_back(path(name));
+    }
+  return written;
 }
 
 }  // namespace
@@ -116,34 +236,52 @@ Command add_compare_command(CLI::App& app) {
   sub->add_option("--lights", o->lights, "Light assumption of the RGB shortcut: white (the paper's), main or actual")
       ->check(CLI::IsMember({"white", "main", "actual"}))
       ->capture_default_str();
+  sub->add_option("--exr", o->exr, "Also write the two renders and the ΔE00 maps as float OpenEXR into this directory");
+  sub->add_option("--scale", o->scale, "Top of the ΔE00 maps' colour bar; larger values are clipped and counted")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub->add_flag("--auto-scale", o->auto_scale, "Scale the ΔE00 maps to the largest value (rounded up to 1, 2 or 5 × 10^k)");
+  add_display_options(sub, o->display);
   return {sub, [o](std::ostream& out, std::ostream& err) {
             const Scene scene = read_scene_file(o->scene);
             for (const auto& warning : scene.warnings) err << "specshade: warning: " << warning << "\n";
             check_output_directory("--report", o->report);
+            if (!o->exr.empty()) check_output_directory("--exr", o->exr);
             if (!o->json.empty()) check_output_file("--json", o->json);
+            (void)display_settings(o->display, scene.levels);  // a bad --adopted-white fails before rendering
             const SceneComparison c = compare_scene(scene, parse_rgb_lights(o->lights));
             std::error_code ec;
             std::filesystem::create_directories(o->report, ec);
             if (!std::filesystem::is_directory(o->report))
               throw Error(o->report + ": cannot create the report directory: " + ec.message());
-            write_report(o->report, o->scene, scene, c);
+            write_report(o->report, o->scene, scene, c, *o);
+            std::vector<std::string> exrs;
+            if (!o->exr.empty()) {
+              std::filesystem::create_directories(o->exr, ec);
+              if (!std::filesystem::is_directory(o->exr))
+                throw Error(o->exr + ": cannot create the EXR directory: " + ec.message());
+              exrs = write_exrs(o->exr, scene, c);
+            }
             if (!o->json.empty()) {
               nlohmann::json approximations = nlohmann::json::array();
               for (const auto& a : c.approximations) approximations.push_back({{"name", a.name}, {"description", a.description}});
               const nlohmann::json j{{"scene", o->scene},
                                      {"rgb_lights", to_string(c.assumption)},
                                      {"comparisons",
-                                      {{"spectral_vs_rgb", metrics(c.total)},
-                                       {"light_assumption", metrics(c.light_assumption)},
-                                       {"spectral_products", metrics(c.spectral_products)}}},
+                                      {{"spectral_vs_rgb", metrics(c.total, scene)},
+                                       {"light_assumption", metrics(c.light_assumption, scene)},
+                                       {"spectral_products", metrics(c.spectral_products, scene)}}},
                                      {"approximations", approximations}};
               write_file_atomically(o->json, j.dump(2) + "\n");
             }
             out << (std::filesystem::path(o->report) / "index.html").string() << "\n";
-            const auto& st = c.total.statistics;
-            err << fmt::format("specshade compare: ΔE00 mean {:.4g}, p95 {:.4g}, max {:.4g}, {:.2f} % of {} pixels above 1 "
-                               "(spectral vs rgb with {} lights)\n",
-                               st.mean, st.p95, st.max, 100 * st.share_above_1, st.count, to_string(c.assumption));
+            for (const std::string& exr : exrs) out << exr << "\n";
+            const auto& st = c.total.absolute.statistics;
+            const auto& ad = c.total.adapted.statistics;
+            err << fmt::format("specshade compare: ΔE00 absolute mean {:.4g}, p95 {:.4g}, max {:.4g}, {:.2f} % of {} pixels "
+                               "above 1; adapted mean {:.4g}, p95 {:.4g}, max {:.4g} (spectral vs rgb with {} lights)\n",
+                               st.mean, st.p95, st.max, 100 * st.share_above_1, st.count, ad.mean, ad.p95, ad.max,
+                               to_string(c.assumption));
           }};
 }
 

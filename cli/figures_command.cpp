@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/display_options.hpp"
 #include "cli/output_chromaticities.hpp"
 #include "cli/output_paths.hpp"
 #include "image/exr_io.hpp"
@@ -19,7 +20,7 @@ namespace {
 struct FiguresOptions {
   std::string out = "figures";
   std::string path = "rgb";
-  std::string display = "paper";
+  DisplayOptions display{"paper"};  // the paper's own display: these are its figures
   int tile = 160;
   std::vector<std::string> only;
 };
@@ -33,9 +34,7 @@ Command add_figures_command(CLI::App& app) {
   sub->add_option("--path", o->path, "Evaluation path: rgb (the paper's) or spectral")
       ->check(CLI::IsMember({"rgb", "spectral"}))
       ->capture_default_str();
-  sub->add_option("--display", o->display, "paper (CIE RGB shown directly, 5 bits) or colorimetric (sRGB via OpenColorIO)")
-      ->check(CLI::IsMember({"paper", "colorimetric"}))
-      ->capture_default_str();
+  add_display_options(sub, o->display);
   sub->add_option("--tile", o->tile, "Tile size in pixels")->check(CLI::Range(16, 2048))->capture_default_str();
   sub->add_option("--only", o->only, "Only these figures (fig05 ... fig13)");
   return {sub, [o](std::ostream& out, std::ostream& err) {
@@ -46,8 +45,7 @@ Command add_figures_command(CLI::App& app) {
             if (ec || !fs::is_directory(o->out)) throw Error(o->out + ": cannot create the output directory: " + ec.message());
             RenderOptions render_options;
             render_options.path = parse_evaluation_path(o->path);
-            DisplaySettings display;
-            display.mode = parse_display_mode(o->display);
+            const DisplaySettings display = display_settings(o->display, 32);  // PAPER.md §1: 5 bits per channel
             const auto start = std::chrono::steady_clock::now();
             std::size_t written = 0, clipped = 0;
             for (const PaperFigure& figure : paper_figures(o->tile)) {
@@ -63,7 +61,7 @@ Command add_figures_command(CLI::App& app) {
             }
             if (written == 0) throw InvalidArgument("--only: no such figure (expected fig05 ... fig13)");
             const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            err << "specshade figures: " << written << " sheets on the " << o->path << " path, " << o->display
+            err << "specshade figures: " << written << " sheets on the " << o->path << " path, " << o->display.mode
                 << " display, in " << seconds << " s; " << clipped << " pixels clipped by the display\n";
           }};
 }

@@ -1,10 +1,16 @@
-// `specshade render SCENE --path spectral|rgb|exact|auto -o OUT.exr [--png OUT.png]
-// [--explain] [--tolerance DE00]`: one scene, one path.
+// `specshade render SCENE --path spectral|rgb|exact|auto [-o OUT.exr|OUT.png] [--png OUT.png]
+// [--display ...] [--explain] [--tolerance DE00]`: one scene, one path. -o writes linear
+// OpenEXR or, named .png, the displayed image; at least one of -o and --png is needed.
+#include <algorithm>
+#include <cctype>
 #include <chrono>
+#include <filesystem>
 #include <memory>
 #include <variant>
+#include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/display_options.hpp"
 #include "cli/output_chromaticities.hpp"
 #include "cli/output_paths.hpp"
 #include "image/exr_io.hpp"
@@ -24,11 +30,32 @@ struct RenderCommandOptions {
   std::string output;
   std::string png;
   std::string spectral_exr;
-  std::string display = "paper";
+  DisplayOptions display{"colorimetric"};
   bool half = false;
   bool explain = false;
   double tolerance = 1e-3;
 };
+
+std::string lower_extension(const std::string& path) {
+  std::string e = std::filesystem::path(path).extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return e;
+}
+
+// An output name must end in one of `extensions` (any case), so that an EXR is never written
+// under a .png name; an existing directory passes here and is refused by check_output_file
+// with its own message.
+CLI::Validator named_like(std::vector<std::string> extensions, const std::string& expected) {
+  return CLI::Validator(
+      [extensions, expected](std::string& path) -> std::string {
+        if (std::filesystem::is_directory(path)) return {};
+        const std::string e = lower_extension(path);
+        for (const std::string& allowed : extensions)
+          if (e == allowed) return {};
+        return "expected a file name like " + expected + ", got " + path;
+      },
+      "");
+}
 
 }  // namespace
 
@@ -45,11 +72,16 @@ Command add_render_command(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   sub->add_flag("--explain", o->explain, "Print the render plan: what is evaluated and what is skipped, and why");
-  sub->add_option("-o,--output", o->output, "Linear OpenEXR output (CIE 1931 RGB, chromaticities attribute set)")->required();
-  sub->add_option("--png", o->png, "Also write a PNG for viewing through the display mode");
-  sub->add_option("--display", o->display, "PNG display: paper (CIE RGB shown directly, N levels) or colorimetric (sRGB via OpenColorIO)")
-      ->check(CLI::IsMember({"paper", "colorimetric"}))
-      ->capture_default_str();
+  sub->add_option("-o,--output", o->output,
+                  "Output: OUT.exr for linear OpenEXR (CIE 1931 RGB, chromaticities attribute set) or OUT.png for the "
+                  "displayed image")
+      ->check(named_like({".exr", ".png"}, "OUT.exr (linear OpenEXR) or OUT.png (the displayed image)"));
+  sub->add_option("--png", o->png, "Also write a PNG for viewing through the display")
+      ->check(named_like({".png"}, "OUT.png"));
+  sub->parse_complete_callback([o] {
+    if (o->output.empty() && o->png.empty()) throw CLI::RequiredError("an output (-o OUT.exr, -o OUT.png or --png OUT.png)");
+  });
+  add_display_options(sub, o->display);
   sub->add_option("--spectral-exr", o->spectral_exr, "Spectral path: also write the spectrum of every pixel (Fichet et al. 2021 layout)");
   sub->add_flag("--half", o->half, "Write the EXR as half floats (default: 32-bit float)");
   return {sub, [o](std::ostream& out, std::ostream& err) {
@@ -66,23 +98,29 @@ Command add_render_command(CLI::App& app) {
             auto* spectral = std::get_if<SpectralPath>(&options.path);
             if (!o->spectral_exr.empty() && !spectral) throw InvalidArgument("--spectral-exr needs --path spectral");
             if (spectral) spectral->keep_spectrum = !o->spectral_exr.empty();
-            check_output_file("-o", o->output);
+            const bool output_is_png = !o->output.empty() && lower_extension(o->output) == ".png";
+            const DisplaySettings display = display_settings(o->display, scene.levels);
+            if (!o->output.empty()) check_output_file("-o", o->output);
             if (!o->png.empty()) check_output_file("--png", o->png);
             if (!o->spectral_exr.empty()) check_output_file("--spectral-exr", o->spectral_exr);
             const auto start = std::chrono::steady_clock::now();
             const Render r = render(scene, options);
             const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            write_exr_rgb(o->output, r.cie_rgb, o->half ? ExrPixelType::Half : ExrPixelType::Float, CIE_RGB_chromaticities());
-            out << o->output << "\n";
             std::size_t clipped = 0;
-            if (!o->png.empty()) {
-              DisplaySettings display;
-              display.mode = parse_display_mode(o->display);
-              display.levels = scene.levels;
-              const DisplayedRender shown = display_render(r.cie_rgb, display);
-              write_png_rgb8(o->png, shown.image, {{{"Software", "specshade"}}});
+            std::vector<std::string> pngs;
+            if (output_is_png) pngs.push_back(o->output);
+            else if (!o->output.empty()) {
+              write_exr_rgb(o->output, r.cie_rgb, o->half ? ExrPixelType::Half : ExrPixelType::Float, CIE_RGB_chromaticities());
+              out << o->output << "\n";
+            }
+            if (!o->png.empty()) pngs.push_back(o->png);
+            if (!pngs.empty()) {
+              const DisplayedRender shown = display_render(r.cie_rgb, scene, display);
+              for (const std::string& png : pngs) {
+                write_png_rgb8(png, shown.image, {{{"Software", "specshade"}}});
+                out << png << "\n";
+              }
               clipped = shown.clipped_pixels;
-              out << o->png << "\n";
             }
             if (r.spectrum) {
               write_spectral_exr(o->spectral_exr, *r.spectrum, r.cie_rgb, CIE_RGB_chromaticities());
@@ -92,7 +130,7 @@ Command add_render_command(CLI::App& app) {
                 << " path in " << seconds << " s (set-up " << r.setup_seconds << " s, pixels " << r.pixel_seconds << " s";
             if (std::holds_alternative<ExactPath>(options.path)) err << ", " << r.fresnel_tables << " Fresnel tables";
             err << ")";
-            if (!o->png.empty()) err << "; " << clipped << " pixels clipped by the " << o->display << " display";
+            if (!pngs.empty()) err << "; " << clipped << " pixels clipped by the " << o->display.mode << " display";
             err << "\n";
           }};
 }

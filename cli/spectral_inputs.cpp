@@ -13,8 +13,16 @@ namespace specshade::cli {
 
 namespace {
 
-MultiSpectralDistributions load_one(const std::string& source) {
-  if (std::filesystem::exists(source)) return read_spectral_file(source).distributions;
+void add_warnings(const SpectralTable& table, std::vector<std::string>* file_warnings) {
+  if (file_warnings != nullptr) file_warnings->insert(file_warnings->end(), table.warnings.begin(), table.warnings.end());
+}
+
+MultiSpectralDistributions load_one(const std::string& source, std::vector<std::string>* file_warnings) {
+  if (std::filesystem::exists(source)) {
+    SpectralTable table = read_spectral_file(source);
+    add_warnings(table, file_warnings);
+    return std::move(table.distributions);
+  }
   if (const auto path = builtin_sample_set_path(source)) return dataset(*path).distributions;
   std::string names;
   for (const auto& name : builtin_sample_set_names()) names += (names.empty() ? "" : ", ") + name;
@@ -26,11 +34,12 @@ MultiSpectralDistributions load_one(const std::string& source) {
 std::vector<std::string> builtin_sample_set_names() { return specshade::builtin_sample_set_names(); }
 
 MultiSpectralDistributions load_samples(const std::vector<std::string>& sources,
-                                        std::vector<std::string>* reflectance_warnings) {
+                                        std::vector<std::string>* reflectance_warnings,
+                                        std::vector<std::string>* file_warnings) {
   if (sources.empty()) throw InvalidArgument("no samples given");
   std::vector<MultiSpectralDistributions> parts;
   for (const auto& source : sources) {
-    parts.push_back(load_one(source));
+    parts.push_back(load_one(source, file_warnings));
     if (reflectance_warnings != nullptr)
       if (const std::string range = reflectance_range_warning(parts.back()); !range.empty())
         reflectance_warnings->push_back(std::string(source).append(": ").append(range));
@@ -65,9 +74,11 @@ MultiSpectralDistributions load_samples(const std::vector<std::string>& sources,
                                     common ? parts.front().interpolation() : Interpolation::Linear);
 }
 
-SpectralDistribution load_illuminant(const std::string& name_or_file, const std::string& column) {
+SpectralDistribution load_illuminant(const std::string& name_or_file, const std::string& column,
+                                     std::vector<std::string>* file_warnings) {
   if (!std::filesystem::exists(name_or_file)) return illuminant(name_or_file);
   const auto table = read_spectral_file(name_or_file);
+  add_warnings(table, file_warnings);
   const auto& d = table.distributions;
   if (!column.empty()) return d.channel(column);
   if (d.channel_count() != 1)

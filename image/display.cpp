@@ -133,17 +133,20 @@ std::vector<std::string> colorimetric_display_names() {
 }
 
 DisplayedImage display_colorimetric(std::span<const Eigen::Array3d> CIE_RGB, int width, int height,
-                                    std::string_view display, ChromaticAdaptation adaptation, bool keep_float) {
+                                    std::string_view display, ChromaticAdaptation adaptation, bool keep_float,
+                                    const Eigen::Vector3d& adopted_white_XYZ) {
   const std::size_t count = pixel_count(CIE_RGB.size(), width, height, "display_colorimetric");
   const DisplayEntry& entry = find_display(display);
   const RGBColourSpace& cie = rgb_colour_space("cie-rgb");
   const RGBColourSpace& space = rgb_colour_space(entry.linear_space);
+  if (!adopted_white_XYZ.allFinite() || !(adopted_white_XYZ.y() > 0.0))
+    throw InvalidArgument("display_colorimetric: the adopted white must be a finite XYZ with Y > 0");
 
-  // CIE RGB -> XYZ (white E: RGB (1, 1, 1) -> XYZ (1, 1, 1)) -> adapted to the display white,
-  // which is the display's RGB (1, 1, 1) (D65 (0.3127, 0.3290), as OCIO's builtins use).
-  const Eigen::Vector3d white_E = cie.RGB_to_XYZ * Eigen::Vector3d::Ones();
+  // CIE RGB -> XYZ -> adapted from the adopted white (at Y = 1) to the display white, which is
+  // the display's RGB (1, 1, 1) (D65 (0.3127, 0.3290), as OCIO's builtins use).
+  const Eigen::Vector3d adopted = adopted_white_XYZ / adopted_white_XYZ.y();
   const Eigen::Vector3d white_display = space.RGB_to_XYZ * Eigen::Vector3d::Ones();
-  const Eigen::Matrix3d CIE_RGB_to_XYZ = chromatic_adaptation_matrix(white_E, white_display, adaptation) * cie.RGB_to_XYZ;
+  const Eigen::Matrix3d CIE_RGB_to_XYZ = chromatic_adaptation_matrix(adopted, white_display, adaptation) * cie.RGB_to_XYZ;
 
   DisplayedImage out{Image8(width, height), {}, {}, 0, 0.0};
   std::vector<float> buffer(3 * count);  // XYZ in, display encoding out (OCIO works in place)

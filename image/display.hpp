@@ -6,9 +6,10 @@
 //   clamped to 0…N−1" (its frame buffer: 512 × 320, 5 bits, N = 32). This is NOT
 //   colorimetric: the CIE primaries (700 / 546.1 / 435.8 nm) are not a monitor's, so hues
 //   and saturations differ from what the numbers mean. It reproduces the paper's pictures.
-// - Colorimetric: CIE RGB -> XYZ (the CIE 1931 matrix, white E) -> chromatic adaptation
-//   from E to D65 -> the display's encoding by an OpenColorIO builtin display transform
-//   (a plain colorimetric encoding, no tone mapping) -> 8 bits.
+// - Colorimetric: CIE RGB -> XYZ (the CIE 1931 matrix) -> chromatic adaptation from the
+//   adopted white (E by default; the scene's light in the commands) to D65 -> the display's
+//   encoding by an OpenColorIO builtin display transform (a plain colorimetric encoding, no
+//   tone mapping) -> 8 bits.
 //
 // Pixel buffers are row-major, top row first, width * height RGB triples.
 //
@@ -78,15 +79,19 @@ struct DisplayedImage {
 // "DISPLAY - CIE-XYZ-D65_to_DisplayP3" (OpenColorIO 2.1 does not).
 std::vector<std::string> colorimetric_display_names();
 
-// CIE RGB (the grid's scale: E of value 1 has Y = 1) -> XYZ -> adapted from white E to the
-// display's white D65 (x, y) = (0.3127, 0.3290) with `adaptation` (None: unchanged) -> the
-// display encoding by one OpenColorIO CPU processor (lossless optimisation, float) -> 8 bits.
-// Out of gamut is judged on our own double XYZ -> display-linear matrix (rgb_colour_space of
-// the display). Throws InvalidArgument for an unknown display (listing the available ones)
-// or a bad size, Error when OpenColorIO fails.
+// CIE RGB (the grid's scale: E of value 1 has Y = 1) -> XYZ -> adapted from the adopted
+// white to the display's white D65 (x, y) = (0.3127, 0.3290) with `adaptation` (None:
+// unchanged) -> the display encoding by one OpenColorIO CPU processor (lossless optimisation,
+// float) -> 8 bits. adopted_white_XYZ is the XYZ of the colour the viewer takes as white
+// (only its chromaticity counts: it is scaled to Y = 1, so a white of Y = 1 in the image
+// shows at the display's peak); the default is E, (1, 1, 1). Out of gamut is judged on our
+// own double XYZ -> display-linear matrix (rgb_colour_space of the display). Throws
+// InvalidArgument for an unknown display (listing the available ones), a bad size or an
+// adopted white that is not finite with Y > 0, Error when OpenColorIO fails.
 DisplayedImage display_colorimetric(std::span<const Eigen::Array3d> CIE_RGB, int width, int height,
                                     std::string_view display = "srgb",
                                     ChromaticAdaptation adaptation = ChromaticAdaptation::Bradford,
-                                    bool keep_float = false);
+                                    bool keep_float = false,
+                                    const Eigen::Vector3d& adopted_white_XYZ = Eigen::Vector3d::Ones());
 
 }  // namespace specshade

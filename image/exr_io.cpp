@@ -174,6 +174,23 @@ void write_exr_rgb(const std::string& path, const ImageRGB& image, ExrPixelType 
   write_exr_atomically(path, header, frame_buffer, image.height());
 }
 
+void write_exr_scalar(const std::string& path, std::span<const float> values, int width, int height,
+                      const std::string& quantity) {
+  if (width < 1 || height < 1 ||
+      values.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height))
+    throw InvalidArgument(path + ": " + std::to_string(values.size()) + " values for a " + std::to_string(width) + " x " +
+                          std::to_string(height) + " image");
+  Imf::Header header(width, height);
+  header.compression() = Imf::ZIP_COMPRESSION;
+  header.insert("quantity", Imf::StringAttribute(quantity));
+  header.channels().insert("Y", Imf::Channel(Imf::FLOAT));
+  Imf::FrameBuffer frame_buffer;
+  // OpenEXR's Slice takes a non-const base pointer; writing only reads through it.
+  char* base = reinterpret_cast<char*>(const_cast<float*>(values.data()));
+  frame_buffer.insert("Y", Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * static_cast<std::size_t>(width)));
+  write_exr_atomically(path, header, frame_buffer, height);
+}
+
 ExrRgbImage read_exr_rgb(const std::string& path) {
   const std::unique_ptr<Imf::InputFile> file = open_exr(path);
   const Imf::Header& header = file->header();

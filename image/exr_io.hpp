@@ -19,6 +19,7 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -57,6 +58,13 @@ struct ExrRgbImage {
 // naming the path when the file cannot be written.
 void write_exr_rgb(const std::string& path, const ImageRGB& image, ExrPixelType pixel_type,
                    const Chromaticities& chromaticities);
+
+// Writes a one-channel 32-bit float OpenEXR file of values (width × height, row-major from
+// the top row; e.g. a ΔE00 map): channel "Y", which viewers show as grey, and the string
+// attribute "quantity" naming what the values are. Throws InvalidArgument for a size that
+// does not match, Error naming the path when the file cannot be written.
+void write_exr_scalar(const std::string& path, std::span<const float> values, int width, int height,
+                      const std::string& quantity);
 
 // Reads the R, G and B channels of an OpenEXR file (any pixel type; its data window).
 // Throws Error naming the path if the file is missing, not OpenEXR, or lacks R, G or B;

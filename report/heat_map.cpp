@@ -1,10 +1,13 @@
 #include "report/heat_map.hpp"
 
+#include "report/nice_numbers.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <fmt/format.h>
 #include <string>
+#include <vector>
 
 #include "image/text_renderer.hpp"
 #include "spectral/errors.hpp"
@@ -115,12 +118,12 @@ ImageRGB heat_map_with_colour_bar(std::span<const double> values, int width, int
   const int tick_length = 3 * s;
   const int label_height = text.line_height(text_px);
   const int bar_top = margin + label_height + 6 * s;
-  constexpr int kTicks = 5;
-  std::array<std::string, kTicks> tick_text;
+  const std::vector<double> ticks = nice_ticks_from_zero(max_value);
+  std::vector<std::string> tick_text;
   int widest_tick = 0;
-  for (int k = 0; k < kTicks; ++k) {
-    tick_text[static_cast<std::size_t>(k)] = tick_label(max_value * k / (kTicks - 1));
-    widest_tick = std::max(widest_tick, text.measure(tick_text[static_cast<std::size_t>(k)], text_px).width);
+  for (const double tick : ticks) {
+    tick_text.push_back(tick_label(tick));
+    widest_tick = std::max(widest_tick, text.measure(tick_text.back(), text_px).width);
   }
   const int total_height = std::max(height, bar_top + 80 * s + label_height / 2 + margin);
   const int bar_bottom = total_height - 1 - margin - label_height / 2;  // last row of the bar
@@ -140,12 +143,11 @@ ImageRGB heat_map_with_colour_bar(std::span<const double> values, int width, int
     fill_rect(image, area_x, y, area_x + bar_width, y + 1, viridis(t));
   }
   const int bar_right = area_x + bar_width;
-  for (int k = 0; k < kTicks; ++k) {
-    const double t = static_cast<double>(k) / (kTicks - 1);
+  for (std::size_t k = 0; k < ticks.size(); ++k) {
+    const double t = ticks[k] / max_value;
     const int y = static_cast<int>(std::lround(bar_bottom - t * (bar_bottom - bar_top)));
     fill_rect(image, bar_right, y - s / 2, bar_right + tick_length, y - s / 2 + s, ink);
-    text.draw(image, bar_right + tick_length + 2 * s, y - label_height / 2, tick_text[static_cast<std::size_t>(k)],
-              text_px, ink);
+    text.draw(image, bar_right + tick_length + 2 * s, y - label_height / 2, tick_text[k], text_px, ink);
   }
   return image;
 }

@@ -31,7 +31,7 @@ inline Eigen::Array3f heat_map_no_data_colour() { return Eigen::Array3f::Constan
 ImageRGB heat_map(std::span<const double> values, int width, int height, double max_value);
 
 // heat_map with, on its right, a vertical colour bar from 0 (bottom) to max_value (top),
-// five ticks with numeric labels, and `label` (e.g. "dE00") above it, drawn in the label font
+// ticks at round values (nice_numbers.hpp: 0 2 4 6 8 10 for 10), and `label` (e.g. "dE00") above it, drawn in the label font
 // (image/text_renderer.hpp) on white. The heat map keeps its pixels at the top left; the image is taller than
 // `height` (white below the map) when the bar needs more room. Same errors as heat_map.
 ImageRGB heat_map_with_colour_bar(std::span<const double> values, int width, int height, double max_value,

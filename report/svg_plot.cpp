@@ -1,5 +1,7 @@
 #include "report/svg_plot.hpp"
 
+#include "report/nice_numbers.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -23,23 +25,6 @@ std::string number(double value) { return fmt::format("{:.2f}", value); }
 std::string tick_text(double value) {
   if (std::abs(value) < 1e-12) value = 0.0;  // -0 and rounding residue of the tick loop
   return fmt::format("{:.6g}", value);
-}
-
-// Heckbert's nice number: 1, 2, 5 or 10 times a power of ten near x (> 0).
-double nice_number(double x, bool round) {
-  const double exponent = std::floor(std::log10(x));
-  const double fraction = x / std::pow(10.0, exponent);
-  double nice = 10.0;
-  if (round) {
-    if (fraction < 1.5) nice = 1.0;
-    else if (fraction < 3.0) nice = 2.0;
-    else if (fraction < 7.0) nice = 5.0;
-  } else {
-    if (fraction <= 1.0) nice = 1.0;
-    else if (fraction <= 2.0) nice = 2.0;
-    else if (fraction <= 5.0) nice = 5.0;
-  }
-  return nice * std::pow(10.0, exponent);
 }
 
 struct Axis {
@@ -132,12 +117,38 @@ void check_size(int width, int height) {
                           std::to_string(height));
 }
 
+struct LegendEntry {
+  std::string name;
+  std::string colour;
+  std::string dash;  // SVG stroke-dasharray, empty: solid
+};
+
+std::string dash_attribute(const std::string& dash) {
+  return dash.empty() ? std::string() : " stroke-dasharray=\"" + dash + "\"";
+}
+
+// Line styles by series index: solid, then dashed and dotted patterns, so that a curve drawn
+// over an identical one (Schlick and Schlick-RGB in the atlas) leaves both visible.
+const std::string& series_dash(std::size_t k) {
+  static const std::array<std::string, 4> dashes = {"", "7 4", "2 3", "10 3 2 3"};
+  return dashes[k % dashes.size()];
+}
+
+// Width of the legend column for these names at 12 px sans-serif (about 7 px a character).
+int legend_width(const std::vector<LegendEntry>& entries) {
+  std::size_t longest = 0;
+  for (const auto& entry : entries) longest = std::max(longest, entry.name.size());
+  return entries.empty() ? 0 : static_cast<int>(48 + 7 * std::min<std::size_t>(longest, 48));
+}
+
 // The frame of a chart: margins, axes, labels; data go into a nested, clipping <svg>.
 class Chart {
  public:
-  Chart(int width, int height, const std::string& title, Axis x, Axis y)
-      : width_(width), height_(height), x_(std::move(x)), y_(std::move(y)) {
+  // legend_width > 0 widens the image by that much on the right, for a legend beside the plot.
+  Chart(int width, int height, const std::string& title, Axis x, Axis y, int legend_width = 0)
+      : width_(width + legend_width), height_(height), x_(std::move(x)), y_(std::move(y)) {
     top_ = title.empty() ? 16 : 40;
+    right_ += legend_width;
     plot_w_ = width_ - left_ - right_;
     plot_h_ = height_ - top_ - bottom_;
     out_ += "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " + std::to_string(width_) + " " +
@@ -207,21 +218,18 @@ class Chart {
 
   void raw(const std::string& text) { out_ += text; }
 
-  void legend(const std::vector<std::pair<std::string, std::string>>& entries) {
+  // The legend in the margin right of the plot (Chart's legend_width), clear of the data.
+  void legend(const std::vector<LegendEntry>& entries) {
     if (entries.empty()) return;
-    std::size_t longest = 0;
-    for (const auto& entry : entries) longest = std::max(longest, entry.first.size());
-    const double w = 36.0 + 7.0 * static_cast<double>(std::min<std::size_t>(longest, 40));
-    const double h = 8.0 + 18.0 * static_cast<double>(entries.size());
-    const double x0 = left_ + plot_w_ - w - 8.0;
-    const double y0 = top_ + 8.0;
-    out_ += "<g class=\"legend\">\n<rect x=\"" + number(x0) + "\" y=\"" + number(y0) + "\" width=\"" + number(w) +
-            "\" height=\"" + number(h) + "\" fill=\"#ffffff\" fill-opacity=\"0.85\" stroke=\"#999999\"/>\n";
+    const double x0 = left_ + plot_w_ + 12.0;
+    const double y0 = static_cast<double>(top_);
+    out_ += "<g class=\"legend\">\n";
     for (std::size_t i = 0; i < entries.size(); ++i) {
-      const double y = y0 + 4.0 + 18.0 * static_cast<double>(i) + 9.0;
-      out_ += "<line x1=\"" + number(x0 + 6) + "\" y1=\"" + number(y) + "\" x2=\"" + number(x0 + 26) + "\" y2=\"" +
-              number(y) + "\" stroke=\"" + xml_escape(entries[i].second) + "\" stroke-width=\"2\"/>\n";
-      out_ += "<text x=\"" + number(x0 + 32) + "\" y=\"" + number(y + 4) + "\">" + xml_escape(entries[i].first) +
+      const double y = y0 + 9.0 + 18.0 * static_cast<double>(i);
+      out_ += "<line x1=\"" + number(x0) + "\" y1=\"" + number(y) + "\" x2=\"" + number(x0 + 24) + "\" y2=\"" +
+              number(y) + "\" stroke=\"" + xml_escape(entries[i].colour) + "\" stroke-width=\"2\"" +
+              dash_attribute(entries[i].dash) + "/>\n";
+      out_ += "<text x=\"" + number(x0 + 30) + "\" y=\"" + number(y + 4) + "\">" + xml_escape(entries[i].name) +
               "</text>\n";
     }
     out_ += "</g>\n";
@@ -345,15 +353,20 @@ std::string svg_line_plot(const std::vector<SvgSeries>& series, const SvgAxes& a
       }
     }
   }
+  std::vector<LegendEntry> legend;
+  for (std::size_t k = 0; k < series.size(); ++k)
+    legend.push_back({series[k].name, series[k].colour.empty() ? kTab10[k % kTab10.size()] : series[k].colour,
+                      series_dash(k)});
+  std::vector<LegendEntry> named = legend;
+  std::erase_if(named, [](const LegendEntry& entry) { return entry.name.empty(); });
+  if (!axes.legend) named.clear();
   Chart chart(axes.width, axes.height, axes.title, make_axis(xs, axes.x_range, axes.log_x, "x"),
-              make_axis(ys, axes.y_range, axes.log_y, "y"));
+              make_axis(ys, axes.y_range, axes.log_y, "y"), legend_width(named));
   chart.axes(axes.x_label, axes.y_label);
   chart.begin_data();
-  std::vector<std::pair<std::string, std::string>> legend;
   for (std::size_t k = 0; k < series.size(); ++k) {
     const SvgSeries& s = series[k];
-    const std::string colour = s.colour.empty() ? kTab10[k % kTab10.size()] : s.colour;
-    legend.emplace_back(s.name, colour);
+    const std::string& colour = legend[k].colour;
     std::string group = "<g class=\"series\">\n";
     if (!s.name.empty()) group += "<title>" + xml_escape(s.name) + "</title>\n";
     std::vector<std::pair<double, double>> run;
@@ -362,18 +375,59 @@ std::string svg_line_plot(const std::vector<SvgSeries>& series, const SvgAxes& a
       if (ok) {
         run.emplace_back(clamp_px(chart.px(s.x[i])), clamp_px(chart.py(s.y[i])));
       } else if (!run.empty()) {
-        group += polyline(run, colour);
+        group += polyline(run, colour, dash_attribute(legend[k].dash));
         run.clear();
       }
     }
     chart.raw(group + "</g>\n");
   }
   chart.end_data();
-  if (axes.legend) {
-    std::erase_if(legend, [](const auto& entry) { return entry.first.empty(); });
-    chart.legend(legend);
-  }
+  chart.legend(named);
   return chart.finish();
+}
+
+// Point labels placed so that they do not overlap each other, the points or the plot's edge:
+// each label takes the first of eight positions around its point (right, left, above, below
+// and the diagonals) whose box (11 px text: 6.1 px a character, 13 px high) is free, else
+// the position overlapping least. Greedy, in the order of the points.
+std::string place_labels(const std::vector<const SvgPoint*>& points, const Chart& chart) {
+  struct Box {
+    double x0, y0, x1, y1;
+    double overlap(const Box& o) const {
+      const double w = std::min(x1, o.x1) - std::max(x0, o.x0), h = std::min(y1, o.y1) - std::max(y0, o.y0);
+      return w > 0 && h > 0 ? w * h : 0.0;
+    }
+  };
+  std::vector<Box> taken;
+  for (const SvgPoint* p : points)
+    taken.push_back({clamp_px(chart.px(p->x)) - 5, clamp_px(chart.py(p->y)) - 5, clamp_px(chart.px(p->x)) + 5,
+                     clamp_px(chart.py(p->y)) + 5});
+  const double W = chart.plot_width(), H = chart.plot_height();
+  std::string out;
+  for (const SvgPoint* p : points) {
+    if (p->label.empty()) continue;
+    const double x = clamp_px(chart.px(p->x)), y = clamp_px(chart.py(p->y));
+    const double w = 6.1 * static_cast<double>(p->label.size()), h = 13.0;
+    // Offsets of the box's left and top edges from the point.
+    const std::array<std::pair<double, double>, 8> candidates = {
+        std::pair{7.0, -h / 2}, {-7.0 - w, -h / 2}, {-w / 2, -6.0 - h}, {-w / 2, 6.0},
+        {6.0, -4.0 - h},        {-6.0 - w, -4.0 - h}, {6.0, 4.0},       {-6.0 - w, 4.0}};
+    Box best{};
+    double best_cost = std::numeric_limits<double>::infinity();
+    for (const auto& [dx, dy] : candidates) {
+      const Box box{x + dx, y + dy, x + dx + w, y + dy + h};
+      double cost = 0.0;
+      for (const Box& t : taken) cost += t.overlap(box);
+      // Outside the plot costs as much as its area outside.
+      cost += w * h - Box{0, 0, W, H}.overlap(box);
+      if (cost < best_cost) best_cost = cost, best = box;
+      if (cost == 0.0) break;
+    }
+    taken.push_back(best);
+    out += "<text x=\"" + number(best.x0) + "\" y=\"" + number(best.y1 - 3.0) + "\" font-size=\"11\">" +
+           xml_escape(p->label) + "</text>\n";
+  }
+  return out;
 }
 
 std::string svg_scatter_plot(const std::vector<SvgPoint>& points, const SvgAxes& axes, bool pareto_front) {
@@ -413,12 +467,8 @@ std::string svg_scatter_plot(const std::vector<SvgPoint>& points, const SvgAxes&
     const std::string colour = p->colour.empty() ? kTab10[0] : p->colour;
     dots += "<circle cx=\"" + number(x) + "\" cy=\"" + number(y) + "\" r=\"4\" fill=\"" + xml_escape(colour) +
             "\" stroke=\"#ffffff\" stroke-width=\"0.8\"/>\n";
-    if (!p->label.empty()) {
-      const bool right_half = x > chart.plot_width() * 0.7;
-      dots += "<text x=\"" + number(right_half ? x - 6 : x + 6) + "\" y=\"" + number(y - 6) + "\" font-size=\"11\"" +
-              (right_half ? " text-anchor=\"end\"" : "") + ">" + xml_escape(p->label) + "</text>\n";
-    }
   }
+  dots += place_labels(drawn, chart);
   chart.raw(dots + "</g>\n");
   chart.end_data();
   return chart.finish();

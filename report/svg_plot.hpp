@@ -60,7 +60,8 @@ struct SvgAxes {
   std::optional<SvgRange> y_range;
   bool log_x = false;  // on a log axis, values <= 0 cannot be drawn and are left out
   bool log_y = false;
-  bool legend = true;  // line plots: a legend of the series' names at the top right
+  bool legend = true;  // line plots: a legend of the series' names (and line styles) right of the plot, the image
+                       // widened by its width so that it never covers a curve
   int width = 640;     // each 160..4096
   int height = 400;
 };

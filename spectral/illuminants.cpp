@@ -96,14 +96,20 @@ SpectralDistribution illuminant(std::string_view requested) {
     sd.set_name(name);
     return sd;
   }
-  if (const auto kelvin = kelvin_suffix(name, "BB", 3, 6)) {
-    auto sd = sd_blackbody(*kelvin);
+  // BB<kelvin> on CIE 015's c2; BB<kelvin>-CODATA on CODATA 2018's hc/k (blackbody.hpp).
+  constexpr std::string_view codata_suffix = "-CODATA";
+  const bool codata = name.size() > codata_suffix.size() && std::string_view(name).ends_with(codata_suffix);
+  const std::string_view blackbody_name =
+      codata ? std::string_view(name).substr(0, name.size() - codata_suffix.size()) : std::string_view(name);
+  if (const auto kelvin = kelvin_suffix(blackbody_name, "BB", 3, 6)) {
+    auto sd = sd_blackbody(*kelvin, {300, 830, 1}, codata ? kPlanckC2_CODATA2018_mK : kPlanckC2_CIE015_mK);
     sd.set_name(name);
     return sd;
   }
   throw InvalidArgument("unknown illuminant '" + std::string(requested) +
                         "' (expected A, C, D50, D55, D65, D75, E, F1..F12, FL3.1..FL3.15, F1-1nm.., LED-B1..LED-V2, "
-                        "D<kelvin> for CIE daylight at 4000-25000 K, BB<kelvin> for a blackbody, or a file)");
+                        "D<kelvin> for CIE daylight at 4000-25000 K, BB<kelvin> for a blackbody (CIE 015 c2; BB<kelvin>-CODATA for "
+                        "CODATA 2018 hc/k), or a file)");
 }
 
 }  // namespace specshade

@@ -20,7 +20,8 @@ namespace specshade {
 //   F1-1nm ... FL3.15-1nm            the CIE's 1 nm versions (lines at their Hg wavelengths)
 //   LED-B1 ... LED-V2                CIE 015:2018 LED illuminants, 1 nm
 //   D<kelvin>  (4 or 5 digits)       CIE daylight of that CCT (D4000 ... D25000), computed
-//   BB<kelvin>                       blackbody (Planckian radiator), 100 at 560 nm
+//   BB<kelvin>                       blackbody (Planckian radiator, CIE 015 c2), 100 at 560 nm
+//   BB<kelvin>-CODATA                the same with CODATA 2018 hc/k for c2
 // Names are case-sensitive as written above (fl and led prefixes are also accepted in lower
 // case). Throws InvalidArgument listing the valid forms for an unknown name.
 SpectralDistribution illuminant(std::string_view name);

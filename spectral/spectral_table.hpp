@@ -5,6 +5,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "spectral/spectral_distribution.hpp"
 
@@ -14,6 +15,9 @@ struct SpectralTable {
   MultiSpectralDistributions distributions;
   std::map<std::string, std::string> metadata;
   std::string source;  // file name (or dataset path) the table came from
+  // What the reader accepted but the user should know, each "FILE:LINE: message" (e.g. a
+  // header keyword that contradicts the field names, which were used instead).
+  std::vector<std::string> warnings;
 
   std::optional<std::string> metadata_value(const std::string& key) const {
     const auto it = metadata.find(key);

@@ -13,7 +13,10 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
+
+#include <unistd.h>
 
 #include "spectral/io/cgats_reader.hpp"
 #include "spectral/datasets.hpp"
@@ -115,6 +118,75 @@ TEST(CgatsReader, RoundedFieldNamesTakeTheExactKeywordGrid) {
   ASSERT_TRUE(t.distributions.shape().has_value());
   EXPECT_NEAR(t.distributions.shape()->interval_nm, 10.0 / 3.0, 1e-12);
   EXPECT_NEAR(t.distributions.values()(0, 0), 0.153, 1e-9);  // Ohta white 9.5 at 380 nm
+}
+
+// A header keyword that contradicts the field names (as in GTIPlus.sp, Office.sp and Trulux.sp
+// that ArgyllCMS ships): the fields' own wavelengths are read, and a warning names the file,
+// the keyword's line and the contradiction.
+TEST(CgatsReader, KeywordsContradictingTheFieldNamesWarnAndTheNamesAreUsed) {
+  const std::vector<double> expected{400, 410, 420, 430};
+  for (const auto& [file, line, message] :
+       {std::tuple{"keywords_contradict_spectral_bands.sp", 9, "SPECTRAL_BANDS is 36 but the data format has 4 spectral fields"},
+        std::tuple{"keywords_contradict_spectral_start_nm.sp", 11,
+                   "SPECTRAL_START_NM is 380 but the spectral fields start at 400 nm ('SPEC_400')"},
+        std::tuple{"keywords_contradict_spectral_end_nm.sp", 13,
+                   "SPECTRAL_END_NM is 730 but the spectral fields end at 430 nm ('SPEC_430')"}}) {
+    const std::string path = (kData / file).string();
+    const SpectralTable t = read_cgats_file(path);
+    EXPECT_EQ(t.distributions.wavelengths_nm(), expected) << file;
+    EXPECT_NEAR(t.distributions.values()(0, 0), 0.87102, 1e-12) << file;  // 87.102 / SPECTRAL_NORM 100
+    ASSERT_EQ(t.warnings.size(), 1u) << file;
+    EXPECT_EQ(t.warnings[0], path + ":" + std::to_string(line) + ": " + message +
+                                 "; the wavelengths of the field names are used");
+  }
+  // Keywords that agree give no warning.
+  EXPECT_TRUE(read_cgats_file((kData / "argyll_spotread_hires.sp").string()).warnings.empty());
+}
+
+// Every spectral file of Debian's argyll package (/usr/share/color/argyll/ref/, installed by
+// .ci/install-test-dependencies) reads, on a copy made here: finite values on strictly
+// increasing wavelengths, one per SPEC_ field; the three files whose headers contradict their
+// field names read from the names, with a warning.
+TEST(CgatsReader, EverySpectralFileArgyllShipsReads) {
+  const std::filesystem::path ref = "/usr/share/color/argyll/ref";
+  ASSERT_TRUE(std::filesystem::is_directory(ref)) << ref << " is missing: install Debian's argyll package";
+  const std::filesystem::path copies = std::filesystem::temp_directory_path() / ("specshade_argyll_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(copies);
+  std::size_t files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(ref)) {
+    std::ifstream in(entry.path(), std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string contents = text.str();
+    if (contents.find("BEGIN_DATA_FORMAT") == std::string::npos || contents.find("SPEC_") == std::string::npos) continue;
+    std::size_t spectral_fields = 0;
+    {
+      const auto begin = contents.find("BEGIN_DATA_FORMAT"), end = contents.find("END_DATA_FORMAT", begin + 17);
+      std::istringstream names(contents.substr(begin + 17, end - begin - 17));
+      for (std::string name; names >> name;) spectral_fields += name.rfind("SPEC_", 0) == 0 ? 1 : 0;
+    }
+    const std::filesystem::path copy = copies / entry.path().filename();
+    std::filesystem::copy_file(entry.path(), copy, std::filesystem::copy_options::overwrite_existing);
+    ++files;
+    const std::string name = entry.path().filename().string();
+    SpectralTable t;
+    ASSERT_NO_THROW(t = read_cgats_file(copy.string())) << name;
+    const auto& w = t.distributions.wavelengths_nm();
+    EXPECT_EQ(w.size(), spectral_fields) << name;
+    EXPECT_TRUE(std::is_sorted(w.begin(), w.end()) && std::adjacent_find(w.begin(), w.end()) == w.end()) << name;
+    EXPECT_TRUE(t.distributions.values().allFinite()) << name;
+    const bool contradicts = name == "GTIPlus.sp" || name == "Office.sp" || name == "Trulux.sp";
+    EXPECT_EQ(!t.warnings.empty(), contradicts) << name << ": " << (t.warnings.empty() ? "" : t.warnings[0]);
+    if (name == "GTIPlus.sp") {
+      EXPECT_EQ(w.size(), 40u);
+      EXPECT_EQ(w.front(), 340.0);
+    }
+    if (name == "Office.sp" || name == "Trulux.sp") {
+      EXPECT_EQ(w.front(), 355.0) << name;
+    }
+  }
+  std::filesystem::remove_all(copies);
+  EXPECT_GE(files, 24u);  // argyll 2.3.1 ships 24 .sp files with SPEC_ fields
 }
 
 TEST(CgatsReader, SpectralFieldNamesInAnyOrder) {

@@ -146,7 +146,9 @@ TEST_F(CliBadOutput, Render) {
       {{"render", zero, "-o", path("earlier.exr")}, 1, {zero + ":2: image.width: expected an integer in 1..16384, found 0"}},
       {{"render", square, "-o", path("earlier.exr")}, 1, {square + ":2: image: width * height = 268435456 pixels; at most 2^26"}},
       {{"render", scene_, "--width", "0", "-o", path("earlier.exr")}, 2, {"--width"}},
-      {{"render", scene_}, 2, {"--output is required"}},
+      {{"render", scene_}, 2, {"an output (-o OUT.exr, -o OUT.png or --png OUT.png) is required"}},
+      {{"render", scene_, "-o", path("out.png.exr.txt")}, 2, {"expected a file name like OUT.exr (linear OpenEXR) or OUT.png"}},
+      {{"render", scene_, "-o", path("earlier.exr"), "--png", path("out.exr")}, 2, {"--png", "expected a file name like OUT.png"}},
   });
 }
 

@@ -497,7 +497,7 @@ TEST(MetalIor, SplineAndLinearAgreeWhereTheDataAreDense) {
 
 TEST(MetalIor, ReflectanceIsTheFormulaAtTheSamplePoints) {
   const MultiSpectralDistributions nk = metal_ior("Cu");
-  const SpectralDistribution R = normal_incidence_reflectance(nk);
+  const SpectralDistribution R = normal_incidence_reflectance(nk, nk.wavelengths_nm());
   ASSERT_EQ(R.size(), nk.size());
   EXPECT_EQ(R.wavelengths_nm(), nk.wavelengths_nm());
   for (std::size_t i = 0; i < nk.size(); ++i) {
@@ -505,6 +505,33 @@ TEST(MetalIor, ReflectanceIsTheFormulaAtTheSamplePoints) {
     EXPECT_NEAR(R.values()[i], ((n - 1) * (n - 1) + k * k) / ((n + 1) * (n + 1) + k * k), 1e-12) << nk.wavelengths_nm()[i];
   }
   EXPECT_EQ(R.interpolation(), Interpolation::CubicSpline);
+}
+
+// F(λ, 0) of assumption 3 is the exact conductor term at θ = 0 from the same splined n and k,
+// at every integer wavelength (so at every node of a 1 nm or 5 nm grid): the error of the
+// normal-incidence stand-in at 0° is rounding, not the 0.8 % (Au, 507 nm) that a spline of R0
+// sampled at the data's wavelengths left.
+TEST(MetalIor, MaterialReflectanceIsTheConductorTermAtNormalIncidence) {
+  for (const char* name : {"Au", "Cu", "Ag", "Al", "mcpeak2015/Au"}) {
+    const MultiSpectralDistributions nk = metal_ior(name);
+    const SpectralDistribution R = normal_incidence_reflectance(nk);
+    EXPECT_LE(R.wavelengths_nm().front(), 300.0) << name;
+    EXPECT_GE(R.wavelengths_nm().back(), 830.0) << name;
+    double worst = 0.0;
+    for (double w = 360.0; w <= 830.0; w += 1.0) {
+      const double n = nk.channel(0)(w), k = nk.channel(1)(w);
+      worst = std::max(worst, std::abs(R(w) - fresnel_conductor(1.0, n, k)));
+    }
+    EXPECT_LE(worst, 1e-15) << name;
+    // Between the nodes the spline of R0 stays within 5e-7 of R0 of the splined n, k
+    // (measured: Ag 2.7e-7, Cu 1.4e-7).
+    double between = 0.0;
+    for (double w = 360.25; w <= 830.0; w += 0.5) {
+      const double n = nk.channel(0)(w), k = nk.channel(1)(w);
+      between = std::max(between, std::abs(R(w) - normal_incidence_reflectance(n, k)));
+    }
+    EXPECT_LE(between, 5e-7) << name;
+  }
 }
 
 TEST(MetalIor, EveryMetalGivesAFiniteReflectanceOverTheVisible) {

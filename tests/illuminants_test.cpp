@@ -2,11 +2,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <tuple>
 
 #include "spectral/blackbody.hpp"
 #include "spectral/daylight.hpp"
 #include "spectral/errors.hpp"
 #include "spectral/illuminants.hpp"
+#include "spectral/tristimulus.hpp"
 
 namespace specshade {
 namespace {
@@ -66,6 +69,47 @@ TEST(Illuminants, NamesResolve) {
 
 // Wien's displacement law: the blackbody peak is at b / T with b = 2.897771955e-3 m·K (CODATA
 // 2018). Checked on a 0.01 nm search around the prediction.
+// The white of a named illuminant: the perfect diffuser's XYZ (Y = 100), 2° observer.
+Eigen::Vector3d white_point(const std::string& name, TristimulusMethod method, const SpectralShape& shape) {
+  const SpectralDistribution light = illuminant(name);
+  const TristimulusWeights w = tristimulus_weights(Observer::CIE1931_2deg, &light, method, shape);
+  return sd_to_XYZ(SpectralDistribution::constant(1.0, shape, "perfect diffuser"), w);
+}
+
+// Planck's law with CIE 015's c2 = 1.4388e-2 m·K: the white of BB5000 (1 nm sums over
+// 360-830 nm) is X 98.14953, Z 86.25660 — the CIE value; recomputed independently in this
+// session (Python, the data/cmfs table, 1/(λ⁵ (exp(c2/λT) − 1)) summed at 1 nm). CODATA 2018's
+// hc/k, on request (BB5000-CODATA), gives Z 86.25820.
+TEST(Illuminants, BlackbodyWhiteUsesTheCIESecondRadiationConstant) {
+  const SpectralShape shape{360, 830, 1};
+  const Eigen::Vector3d cie = white_point("BB5000", TristimulusMethod::Integration, shape);
+  EXPECT_NEAR(cie.x(), 98.14953, 5e-6);
+  EXPECT_NEAR(cie.z(), 86.25660, 5e-6);
+  const Eigen::Vector3d codata = white_point("BB5000-CODATA", TristimulusMethod::Integration, shape);
+  EXPECT_NEAR(codata.z(), 86.25820, 5e-6);
+  EXPECT_EQ(kPlanckC2_CIE015_mK, 1.4388e-2);
+  // c2 enters only as c2 / (λT): CODATA's at T is CIE's at T · c2_CIE / c2_CODATA.
+  const double T = 5000.0 * kPlanckC2_CIE015_mK / kPlanckC2_CODATA2018_mK;
+  EXPECT_NEAR(planck_law(555.0, T), planck_law(555.0, 5000.0, kPlanckC2_CODATA2018_mK), 1e-12 * planck_law(555.0, T));
+}
+
+// CIE daylight with M1 and M2 rounded to three decimals (CIE 015:2018 §4.1.2), the default:
+// whites at 5 nm over 360-780 nm (ASTM E308 at 5 nm sums the 5 nm nodes), recomputed
+// independently in this session in Python from data/illuminants/cie_daylight_components.csv.
+// Unrounded M would give Z 60.98477 (D4000), 116.05915 (D7000), 194.55282 (D25000).
+TEST(Illuminants, DaylightRoundsM1AndM2AsCIE015Does) {
+  const SpectralShape shape{360, 780, 5};
+  for (const auto& [name, X, Z] : {std::tuple{"D4000", 99.65634, 60.97053}, std::tuple{"D7000", 94.96623, 116.04544},
+                                   std::tuple{"D25000", 98.07995, 194.55636}}) {
+    const Eigen::Vector3d white = white_point(name, TristimulusMethod::ASTME308, shape);
+    EXPECT_NEAR(white.x(), X, 6e-6) << name;
+    EXPECT_NEAR(white.z(), Z, 6e-6) << name;
+  }
+  const Eigen::Vector2d xy = CCT_to_xy_CIE_D(4000.0);
+  EXPECT_EQ(sd_CIE_illuminant_D_series(xy).values(), sd_CIE_illuminant_D_series(xy, true).values());
+  EXPECT_NE(sd_CIE_illuminant_D_series(xy).values(), sd_CIE_illuminant_D_series(xy, false).values());
+}
+
 TEST(Illuminants, BlackbodyObeysWiensLaw) {
   for (double t : {3000.0, 5000.0, 6500.0}) {
     const double predicted_nm = 2.897771955e-3 / t * 1e9;

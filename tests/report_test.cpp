@@ -392,9 +392,16 @@ TEST(ReportSvg, LinePlotIsWellFormedWithTheSeriesPoints) {
   EXPECT_EQ(xml_problem(svg), "") << svg;
   EXPECT_EQ(svg.rfind("<svg", 0), 0u);
   EXPECT_EQ(svg.substr(svg.find_last_not_of('\n') - 5, 6), "</svg>");
-  EXPECT_NE(svg.find("viewBox=\"0 0 640 400\""), std::string::npos);
+  // The legend sits right of the plot, clear of the curves: the image is 640 wide plus its
+  // column (48 + 7 px a character of the longest name, "p95 <spectral>").
+  EXPECT_NE(svg.find("viewBox=\"0 0 786 400\""), std::string::npos);
   EXPECT_NE(svg.find("Error &lt;ΔE00&gt; &amp; &quot;time&quot;"), std::string::npos);
   EXPECT_NE(svg.find("p95 &lt;spectral&gt;"), std::string::npos);  // legend
+  const std::size_t legend = svg.find("<g class=\"legend\">");
+  ASSERT_NE(legend, std::string::npos);
+  const std::size_t x1 = svg.find("x1=\"", legend) + 4;
+  EXPECT_GT(std::stod(svg.substr(x1)), 640.0 - 24.0);  // beyond the plot's right edge (margin 24)
+  EXPECT_NE(svg.find("stroke-dasharray=\"7 4\""), std::string::npos);  // the second series dashed
   const std::vector<std::string> lines = polyline_points(svg);
   ASSERT_EQ(lines.size(), 3u);  // the NaN splits the second series in two
   EXPECT_EQ(count_of(lines[0], ","), 5u);

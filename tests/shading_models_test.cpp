@@ -75,6 +75,21 @@ TEST(Phong, Eq4WhiteHighlightLimits) {
                   .isApprox((0.5 + 0.5 * centre.geometry.cos_theta) * C0, 1e-15));
 }
 
+// A light of weight a_e blends its highlight with strength a_e W (cos δ)^n, as phong() weights
+// its highlight term by a_e: at the centre of a weight-0.25 light, C̄ = C̄_1 + 0.25 (C̄_max − C̄_1).
+TEST(Phong, WhiteHighlightCarriesTheLightWeight) {
+  const RGB C0{0.7, 0.3, 0.1}, white{1, 1, 1};
+  const PhongParameters p{0.5, 1.0, 10};
+  const LitTerm<RGB> weak{C0, C0, 0.25, geometry(30, 30)};
+  ASSERT_NEAR(weak.geometry.cos_delta, 1.0, 1e-15);
+  const RGB c1 = 0.5 * C0 + 0.25 * 0.5 * weak.geometry.cos_theta * C0;  // eq. (4)'s C̄_1 with a_e = 0.25
+  const RGB expected = c1 + 0.25 * (white - c1);
+  EXPECT_TRUE(phong_white_highlight<RGB>(C0, std::span(&weak, 1), white, p).isApprox(expected, 1e-14));
+  // Weight 0: that light adds no highlight.
+  const LitTerm<RGB> off{C0, C0, 0.0, geometry(30, 30)};
+  EXPECT_TRUE(phong_white_highlight<RGB>(C0, std::span(&off, 1), white, p).isApprox(0.5 * C0, 1e-15));
+}
+
 // A light behind the surface contributes nothing, highlight included; the ambient term stays.
 TEST(Phong, LightBehindContributesNothing) {
   const RGB C0{0.7, 0.3, 0.1};

@@ -1,6 +1,8 @@
 #include "shading/models/metal_ior.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <vector>
 
 #include "shading/models/fresnel.hpp"
 #include "spectral/datasets.hpp"
@@ -76,7 +78,14 @@ SpectralDistribution normal_incidence_reflectance(const MultiSpectralDistributio
 }
 
 SpectralDistribution normal_incidence_reflectance(const MultiSpectralDistributions& nk) {
-  return normal_incidence_reflectance(nk, nk.wavelengths_nm());
+  const std::vector<double>& data_nm = nk.wavelengths_nm();
+  if (data_nm.empty()) throw InvalidArgument("normal_incidence_reflectance of '" + nk.name() + "': no wavelengths");
+  const double first_nm = std::min(300.0, std::floor(data_nm.front()));
+  const double last_nm = std::max(830.0, std::ceil(data_nm.back()));
+  std::vector<double> every_nm;
+  every_nm.reserve(static_cast<std::size_t>(last_nm - first_nm) + 1);
+  for (double w = first_nm; w <= last_nm; w += 1.0) every_nm.push_back(w);
+  return normal_incidence_reflectance(nk, every_nm);
 }
 
 }  // namespace specshade

@@ -33,7 +33,12 @@ MultiSpectralDistributions metal_ior(std::string_view name, Interpolation interp
 // R0 is in [0, 1]. The result has nk's interpolation and extrapolation.
 SpectralDistribution normal_incidence_reflectance(const MultiSpectralDistributions& nk,
                                                   std::span<const double> wavelengths_nm);
-// R0 on nk's own wavelengths.
+// R0 of a material, F(λ, 0) of assumption 3: sampled every 1 nm at the integer wavelengths
+// from min(300, the data's first) to max(830, the data's last) (rounded outwards), so that on
+// every grid of integer wavelengths R0(λ) equals the exact conductor term at θ = 0 — computed
+// from the same interpolated n and k — to rounding, and the error of assumption 3 at normal
+// incidence is 0. Between integer wavelengths (hero sampling) the cubic spline of R0 differs
+// from R0 of the interpolated n, k by at most 3e-7 (Ag; tests/fresnel_test.cpp).
 SpectralDistribution normal_incidence_reflectance(const MultiSpectralDistributions& nk);
 
 }  // namespace specshade

@@ -8,6 +8,7 @@
 // a_e [(1−d) cosθ_e C I_e + W (cos δ_e)^n I_e]. With one light and I_a = I this is eq. (1).
 // A light behind the surface (N·L <= 0) adds nothing, highlight included; 0⁰ = 1.
 
+#include <algorithm>
 #include <cmath>
 #include <span>
 
@@ -49,14 +50,18 @@ Value phong_diffuse(const Value& ambient_object, std::span<const LitTerm<Value>>
 }
 
 // The highlight blend of eq. (3), eq. (4) towards the display white:
-//   C̄ = C̄_1 + W (cos δ)^n (C̄_max − C̄_1),
-// applied for each light in turn, so that C̄_max − C̄ = (C̄_max − C̄_1) Π_e (1 − W h_e) (order-free).
+//   C̄ = C̄_1 + W (cos δ)^n (C̄_max − C̄_1).
+// Several lights (PAPER.md writes one): light e blends with the strength a_e W (cos δ_e)^n,
+// its weight a_e as in phong()'s highlight a_e W (cos δ_e)^n I_e, applied for each light in
+// turn, so that C̄_max − C̄ = (C̄_max − C̄_1) Π_e (1 − a_e W h_e) (order-free). One light of
+// weight 1 is eq. (3) exactly; a light of weight 0.25 gives a quarter-strength highlight.
+// A strength above 1 (a_e W > 1) is taken as 1: the blend stops at white, never past it.
 template <class Value>
 Value blend_highlights(const Value& base, std::span<const LitTerm<Value>> lights, const Value& white, double W,
                        double n) {
   if (W == 0.0) return base;  // no highlight
   double keep = 1.0;
-  for (const auto& l : lights) keep *= 1.0 - W * phong_highlight(l.geometry, n);
+  for (const auto& l : lights) keep *= 1.0 - std::min(1.0, l.weight * W * phong_highlight(l.geometry, n));
   return white - keep * (white - base);
 }
 

@@ -33,7 +33,8 @@ struct RenderContext {
 // The image before shading: black, nothing covered.
 Render blank_render(const Scene& scene) {
   const auto pixels = static_cast<std::size_t>(scene.width) * static_cast<std::size_t>(scene.height);
-  return {ImageRGB(scene.width, scene.height), std::vector<std::uint8_t>(pixels, 0), std::nullopt, 0, 0, 0};
+  return {ImageRGB(scene.width, scene.height), std::vector<std::uint8_t>(pixels, 0), std::vector<std::int32_t>(pixels, -1),
+          std::nullopt, 0, 0, 0};
 }
 
 // The pixels of one path, for shade_pixels below: background(x, y) where the ray hits nothing,
@@ -133,8 +134,9 @@ void shade_pixels(const RenderContext& c, const Pixels& pixels, Render& out) {
         RGB rgb = hits.empty() ? pixels.background(x, y) : pixels.pixel(x, y, hits, scratch);
         make_finite(rgb);
         out.cie_rgb.at(x, y) = rgb.cast<float>();
-        out.coverage[static_cast<std::size_t>(y) * static_cast<std::size_t>(scene.width) + static_cast<std::size_t>(x)] =
-            hits.empty() ? 0 : 1;
+        const std::size_t index = static_cast<std::size_t>(y) * static_cast<std::size_t>(scene.width) + static_cast<std::size_t>(x);
+        out.coverage[index] = hits.empty() ? 0 : 1;
+        out.front_object[index] = hits.empty() ? -1 : hits.front().object;
       }
     }
   });

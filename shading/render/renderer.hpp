@@ -39,6 +39,7 @@ struct RenderOptions {
 struct Render {
   ImageRGB cie_rgb;                       // C̄ per pixel, linear CIE 1931 RGB
   std::vector<std::uint8_t> coverage;     // 1 where a ray hit an object, row-major
+  std::vector<std::int32_t> front_object; // index into Scene::objects of the nearest hit; -1: none
   std::optional<SpectralImage> spectrum;  // S̄(λ), spectral path with keep_spectrum
   double setup_seconds = 0;   // planning, sampling spectra, integrating products, tables
   double pixel_seconds = 0;   // shading every pixel

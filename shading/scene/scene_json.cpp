@@ -235,13 +235,15 @@ class SceneReader {
   }
 
   // The spectral file named at `at`, resolved against the scene's folder.
-  std::pair<std::string, SpectralTable> read_table(const Node& at) const {
+  std::pair<std::string, SpectralTable> read_table(const Node& at) {
     const std::string path = resolve(string(at, "a file name"));
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) fail(at, "no such file: " + path);
     if (!std::filesystem::is_regular_file(path, ec)) fail(at, "not a regular file: " + path);
     try {
-      return {path, read_spectral_file(path)};
+      SpectralTable table = read_spectral_file(path);
+      for (const std::string& warning : table.warnings) warn(at, warning);
+      return {path, std::move(table)};
     } catch (const Error& e) {
       fail(at, e.what());
     }
@@ -306,7 +308,7 @@ class SceneReader {
   }
 
   // <spectrum>: an illuminant name, {"file": ..., "column": ...} or {"constant": ...}.
-  NamedSpectrum read_spectrum(const Node& at) const {
+  NamedSpectrum read_spectrum(const Node& at) {
     if (at.json.is_string()) {
       const std::string name = string(at, "an illuminant name");
       try {

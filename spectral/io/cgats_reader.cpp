@@ -417,9 +417,13 @@ bool is_emissive(const Table& t) {
 
 // The wavelengths, sorted, with SPECTRAL_START_NM / SPECTRAL_END_NM / SPECTRAL_BANDS checked
 // against them. Argyll names fields by the wavelength rounded to 1 nm (SPEC_383 for 383.33 nm
-// at 3.33 nm resolution), so names agree within 0.5 nm and, when all three keywords are
-// given, the exact grid is taken from the keywords.
-std::vector<SpectralField> spectral_fields(const Table& t, const std::string& source) {
+// at 3.33 nm resolution), so names agree within 0.5 nm and, when all three keywords agree
+// with the fields, the exact grid is taken from the keywords. Where a keyword contradicts the
+// field names (files ArgyllCMS ships: GTIPlus.sp has SPECTRAL_BANDS 80 over 40 fields;
+// Office.sp and Trulux.sp SPECTRAL_START_NM 380 over fields from SPEC_355), the field names,
+// which say for each column what it holds, are used, and a warning names the contradiction.
+std::vector<SpectralField> spectral_fields(const Table& t, const std::string& source,
+                                           std::vector<std::string>& warnings) {
   std::vector<SpectralField> fields;
   for (std::size_t i = 0; i < t.fields.size(); ++i)
     if (const auto nm = spectral_wavelength_nm(t.fields[i].name)) fields.push_back({i, *nm});
@@ -440,23 +444,26 @@ std::vector<SpectralField> spectral_fields(const Table& t, const std::string& so
   const auto bands = keyword_number(t, "SPECTRAL_BANDS", source);
   const std::string first_name = t.fields[fields.front().column].name;
   const std::string last_name = t.fields[fields.back().column].name;
+  bool keywords_agree = true;
+  const auto contradiction = [&](const std::string& key, const std::string& what) {
+    keywords_agree = false;
+    warnings.push_back(source + ":" + std::to_string(keyword_line(key)) + ": " + what +
+                       "; the wavelengths of the field names are used");
+  };
   if (bands && *bands != static_cast<double>(fields.size()))
-    throw ParseError(source, keyword_line("SPECTRAL_BANDS"),
-                     "SPECTRAL_BANDS is " + format_nm(*bands) + " but the data format has " +
-                         std::to_string(fields.size()) + " spectral fields; expected them to agree");
+    contradiction("SPECTRAL_BANDS", "SPECTRAL_BANDS is " + format_nm(*bands) + " but the data format has " +
+                                        std::to_string(fields.size()) + " spectral fields");
   if (start && !(std::abs(*start - fields.front().wavelength_nm) <= 0.5))
-    throw ParseError(source, keyword_line("SPECTRAL_START_NM"),
-                     "SPECTRAL_START_NM is " + format_nm(*start) + " but the spectral fields start at " +
-                         format_nm(fields.front().wavelength_nm) + " nm ('" + first_name + "'); expected them to agree");
+    contradiction("SPECTRAL_START_NM", "SPECTRAL_START_NM is " + format_nm(*start) + " but the spectral fields start at " +
+                                           format_nm(fields.front().wavelength_nm) + " nm ('" + first_name + "')");
   if (end && !(std::abs(*end - fields.back().wavelength_nm) <= 0.5))
-    throw ParseError(source, keyword_line("SPECTRAL_END_NM"),
-                     "SPECTRAL_END_NM is " + format_nm(*end) + " but the spectral fields end at " +
-                         format_nm(fields.back().wavelength_nm) + " nm ('" + last_name + "'); expected them to agree");
-  if (start && end && fields.size() > 1 && !(*end > *start))
+    contradiction("SPECTRAL_END_NM", "SPECTRAL_END_NM is " + format_nm(*end) + " but the spectral fields end at " +
+                                         format_nm(fields.back().wavelength_nm) + " nm ('" + last_name + "')");
+  if (keywords_agree && start && end && fields.size() > 1 && !(*end > *start))
     throw ParseError(source, keyword_line("SPECTRAL_END_NM"),
                      "SPECTRAL_END_NM " + format_nm(*end) + " is not above SPECTRAL_START_NM " + format_nm(*start) +
                          "; expected the first and last wavelengths of " + std::to_string(fields.size()) + " bands");
-  if (start && end && bands && fields.size() > 1) {
+  if (keywords_agree && start && end && bands && fields.size() > 1) {
     const double step = (*end - *start) / static_cast<double>(fields.size() - 1);
     for (std::size_t i = 0; i < fields.size(); ++i) {
       const double nm = i + 1 == fields.size() ? *end : *start + step * static_cast<double>(i);
@@ -472,7 +479,8 @@ std::vector<SpectralField> spectral_fields(const Table& t, const std::string& so
 }
 
 SpectralTable to_spectral_table(const Table& t, const std::string& source) {
-  const auto fields = spectral_fields(t, source);
+  std::vector<std::string> warnings;
+  const auto fields = spectral_fields(t, source, warnings);
   if (t.rows.empty())
     throw ParseError(source, t.data_end_line,
                      "no data sets between BEGIN_DATA (line " + std::to_string(t.data_begin_line) +
@@ -496,6 +504,7 @@ SpectralTable to_spectral_table(const Table& t, const std::string& source) {
 
   SpectralTable result;
   result.source = source;
+  result.warnings = std::move(warnings);
   for (const auto& [key, keyword] : t.keywords) result.metadata[key] = keyword.value;
   if (!t.identifier.empty()) result.metadata["identifier"] = t.identifier;
   result.metadata["format"] = "cgats";
