@@ -20,7 +20,7 @@ void check_spectrum(const LinearBasis& basis, Eigen::Index rows, const char* who
 }  // namespace
 
 LeftSingularVectors left_singular_vectors(const Eigen::MatrixXd& A, bool full_u) {
-  const Eigen::BDCSVD<Eigen::MatrixXd> svd(A, full_u ? Eigen::ComputeFullU : Eigen::ComputeThinU);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, full_u ? Eigen::ComputeFullU : Eigen::ComputeThinU);
   return {svd.matrixU(), svd.singularValues()};
 }
 

@@ -29,8 +29,11 @@ struct LinearBasis {
 };
 
 // The left singular vectors of A (rows x min(rows, cols); rows x rows with full_u) and its
-// min(rows, cols) singular values in decreasing order. The one SVD of the library (Eigen's
-// BDCSVD, instantiated in linear_basis.cpp only: it is slow to compile).
+// min(rows, cols) singular values in decreasing order. The one SVD of the library: Eigen's
+// JacobiSVD (column-pivoting QR preconditioner), instantiated in linear_basis.cpp only.
+// JacobiSVD rather than BDCSVD: as accurate or more, fast enough at the sizes here (at most
+// a few hundred bands by a few thousand spectra), and 26 s to compile instead of 65 s (GCC 12
+// -O3; 134 s under ASan), the longest translation unit of the build.
 struct LeftSingularVectors {
   Eigen::MatrixXd vectors;
   Eigen::VectorXd singular_values;
