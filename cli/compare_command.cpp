@@ -147,7 +147,10 @@ void write_report(const std::string& directory, const std::string& scene_path, c
     style.x_label = "ΔE00";
     style.y_label = "pixels (log)";
     style.log_y = true;  // the bin at 0 would swamp the rest on a linear axis
-    const double histogram_max = std::max(scale, nice_number(std::max(measure->statistics.max, 1e-9), false));
+    // To the largest value, rounded up to a step of 1, 2 or 5 × 10^k (24.3 -> 25), at least the map's scale.
+    const double largest = std::max(measure->statistics.max, 1e-9);
+    const double step = nice_number(largest / 5.0, true);
+    const double histogram_max = std::max(scale, std::ceil(largest / step) * step);
     report.add_svg(svg_histogram(covered(measure->delta_E00, coverage), 40, histogram_max, style));
   }
   report.add_heading("Statistics (covered pixels)");
