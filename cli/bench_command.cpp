@@ -76,7 +76,8 @@ double median_seconds(int runs, const F& f) {
   return s[static_cast<std::size_t>(runs / 2)];
 }
 
-std::vector<BatchRow> run_batch() {
+// repeats (odd) timed runs of each, interleaved; the median is reported.
+std::vector<BatchRow> run_batch(int repeats) {
   constexpr Eigen::Index kSpectra = 20000;  // the size of colour-science's published timing of this conversion
   std::vector<BatchRow> rows;
   const auto d65 = illuminant("D65");
@@ -92,24 +93,26 @@ std::vector<BatchRow> run_batch() {
       Eigen::Matrix3Xd plain(3, kSpectra), xyz;
       // Interleaved so that both see the same machine state.
       std::vector<double> ours, theirs;
-      for (int i = 0; i < 15; ++i) {
+      for (int i = 0; i < repeats; ++i) {
         ours.push_back(median_seconds(1, [&] { xyz = XYZ_from_sampled(r, w); }));
         theirs.push_back(median_seconds(1, [&] { plain.noalias() = w.matrix * r; }));
       }
-      std::nth_element(ours.begin(), ours.begin() + 7, ours.end());
-      std::nth_element(theirs.begin(), theirs.begin() + 7, theirs.end());
+      const auto middle = static_cast<std::ptrdiff_t>(repeats / 2);
+      std::nth_element(ours.begin(), ours.begin() + middle, ours.end());
+      std::nth_element(theirs.begin(), theirs.begin() + middle, theirs.end());
       if (!xyz.isApprox(plain, 1e-12)) throw Error("bench: the batch conversion and the plain product disagree");
-      rows.push_back({to_string(method), bands, static_cast<std::size_t>(kSpectra), ours[7], theirs[7]});
+      rows.push_back({to_string(method), bands, static_cast<std::size_t>(kSpectra), ours[static_cast<std::size_t>(middle)],
+                      theirs[static_cast<std::size_t>(middle)]});
     }
   }
   return rows;
 }
 
-std::string number(double v) { return fmt::format("{:.3g}", v); }
+std::string table_number(double v) { return fmt::format("{:.3g}", v); }
 
 std::vector<std::string> method_cells(const MethodRow& r) {
-  return {r.name, number(r.ns_per_spectrum), number(r.setup_ns * 1e-3), number(r.delta_E00_mean), number(r.delta_E00_p95),
-          number(r.delta_E00_max)};
+  return {r.name, table_number(r.ns_per_spectrum), table_number(r.setup_ns * 1e-3), table_number(r.delta_E00_mean), table_number(r.delta_E00_p95),
+          table_number(r.delta_E00_max)};
 }
 
 nlohmann::json method_json(const MethodRow& r) {
@@ -209,7 +212,8 @@ Command add_bench_command(CLI::App& app) {
                       ->capture_default_str();
   sub->add_option("--threads", o->threads, "Render threads (0: all cores)")->check(CLI::Range(0, 256))->capture_default_str();
   sub->add_flag("--quick", o->quick,
-                "A first look: 1 repeat, scenes at 96 x 60, figure tiles of 48 px (options given explicitly still apply)");
+                "A first look: 1 repeat (batch: median of 3), scenes at 96 x 60, figure tiles of 48 px (options given "
+                "explicitly still apply)");
   return {sub, [o, width, height, tile, repeats](std::ostream& out, std::ostream& err) {
             apply_quick(*o, width->count() > 0, height->count() > 0, tile->count() > 0, repeats->count() > 0);
             if ((o->width > 0 && o->width < 8) || (o->height > 0 && o->height < 8))
@@ -236,8 +240,10 @@ Command add_bench_command(CLI::App& app) {
                                  "both faster and more accurate.");
             if (has("batch")) {
               err << "specshade bench: batch conversion (at " << elapsed() << ")\n";
-              const auto rows = run_batch();
-              out << "\n## Batch tristimulus conversion, 20000 spectra (median of 15, same run as the plain product)\n";
+              const int batch_repeats = o->quick ? 3 : 15;
+              const auto rows = run_batch(batch_repeats);
+              out << "\n## Batch tristimulus conversion, 20000 spectra (median of " << batch_repeats
+                  << ", same run as the plain product)\n";
               out << fmt::format("{:<14} {:>6} {:>14} {:>14} {:>10}\n", "method", "bands", "spectra/s", "plain /s", "time ratio");
               std::vector<std::vector<std::string>> cells;
               for (const BatchRow& r : rows) {
@@ -245,7 +251,7 @@ Command add_bench_command(CLI::App& app) {
                                    static_cast<double>(r.spectra) / r.plain_seconds, r.ratio());
                 j["batch"].push_back({{"method", r.method}, {"bands", r.bands}, {"spectra", r.spectra}, {"seconds", r.seconds},
                                       {"plain_product_seconds", r.plain_seconds}, {"ratio_to_plain_product", r.ratio()}});
-                cells.push_back({r.method, std::to_string(r.bands), number(r.spectra_per_second()), number(r.ratio())});
+                cells.push_back({r.method, std::to_string(r.bands), table_number(r.spectra_per_second()), table_number(r.ratio())});
               }
               report.add_heading("Batch tristimulus conversion (20,000 spectra)");
               report.add_table({"method", "bands", "spectra/s", "time ÷ plain Eigen product"}, cells);
@@ -285,8 +291,8 @@ Command add_bench_command(CLI::App& app) {
               report.add_table({"method", t.unit, "set-up µs", "ΔE00 mean", "p95", "max"}, cells);
               std::vector<std::vector<std::string>> pick_cells;
               for (const auto& [tol, best] : picks(t.rows, o->tolerances))
-                pick_cells.push_back({number(tol), best ? best->name : "none", best ? number(best->ns_per_spectrum) : "",
-                                      best ? number(best->delta_E00_max) : ""});
+                pick_cells.push_back({table_number(tol), best ? best->name : "none", best ? table_number(best->ns_per_spectrum) : "",
+                                      best ? table_number(best->delta_E00_max) : ""});
               report.add_table({"max ΔE00 tolerance", "fastest method meeting it", t.unit, "its max ΔE00"}, pick_cells);
             }
             if (has("figures")) {
@@ -309,8 +315,8 @@ Command add_bench_command(CLI::App& app) {
                                         {"brute_force_1nm_ns_per_pixel", r.brute_force_1nm_ns_per_pixel},
                                         {"exact_over_rgb", r.exact_over_rgb}, {"exact_dE00_max", r.exact_delta_E00_max},
                                         {"rgb_dE00_max", r.rgb_delta_E00_max}});
-                cells.push_back({r.figure, std::to_string(r.pixels), number(r.rgb_ns_per_pixel), number(r.exact_ns_per_pixel),
-                                 number(r.brute_force_1nm_ns_per_pixel), number(r.exact_over_rgb), number(r.exact_delta_E00_max)});
+                cells.push_back({r.figure, std::to_string(r.pixels), table_number(r.rgb_ns_per_pixel), table_number(r.exact_ns_per_pixel),
+                                 table_number(r.brute_force_1nm_ns_per_pixel), table_number(r.exact_over_rgb), table_number(r.exact_delta_E00_max)});
               }
               report.add_heading("Paper figures: exact path against the RGB shortcut");
               report.add_table({"figure", "pixels", "RGB ns/px", "exact ns/px", "1 nm ns/px", "exact ÷ RGB", "exact max ΔE00"}, cells);

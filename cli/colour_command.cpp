@@ -48,7 +48,7 @@ std::pair<double, double> parse_range(const std::string& text) {
   return {start, end};
 }
 
-std::string number(double v) { return fmt::format("{:.10g}", v); }
+std::string csv_number(double v) { return fmt::format("{:.10g}", v); }
 
 std::string to_csv(const std::vector<SampleColour>& colours) {
   std::string out = "sample,X,Y,Z,x,y,L,a,b,R,G,B,out_of_gamut\n";
@@ -59,9 +59,9 @@ std::string to_csv(const std::vector<SampleColour>& colours) {
       for (char ch : name) quoted += ch == '"' ? std::string("\"\"") : std::string(1, ch);
       name = quoted + "\"";
     }
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", name, number(c.XYZ.x()), number(c.XYZ.y()),
-                       number(c.XYZ.z()), number(c.xy.x()), number(c.xy.y()), number(c.Lab.x()), number(c.Lab.y()),
-                       number(c.Lab.z()), number(c.RGB.x()), number(c.RGB.y()), number(c.RGB.z()),
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", name, csv_number(c.XYZ.x()), csv_number(c.XYZ.y()),
+                       csv_number(c.XYZ.z()), csv_number(c.xy.x()), csv_number(c.xy.y()), csv_number(c.Lab.x()), csv_number(c.Lab.y()),
+                       csv_number(c.Lab.z()), csv_number(c.RGB.x()), csv_number(c.RGB.y()), csv_number(c.RGB.z()),
                        c.out_of_gamut ? 1 : 0);
   }
   return out;

@@ -6,6 +6,8 @@
 #include <functional>
 #include <ostream>
 
+#include "cli/run.hpp"
+
 namespace specshade::cli {
 
 struct Command {
@@ -20,9 +22,5 @@ Command add_render_command(CLI::App& app);
 Command add_compare_command(CLI::App& app);
 Command add_atlas_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
-
-// Runs the program on argv; returns the exit status (0 success, 1 error in the input or
-// computation, 2 bad command line). Errors go to err as "specshade: ...".
-int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err);
 
 }  // namespace specshade::cli

@@ -38,7 +38,7 @@ struct CompareOptions {
   DisplayOptions display{"colorimetric"};
 };
 
-std::string number(double v) { return fmt::format("{:.4g}", v); }
+std::string report_number(double v) { return fmt::format("{:.4g}", v); }
 
 nlohmann::json statistics_json(const ErrorStatistics& st) {
   return {{"dE00", {{"mean", st.mean}, {"median", st.median}, {"p95", st.p95}, {"max", st.max}}},
@@ -73,7 +73,7 @@ nlohmann::json metrics(const ErrorSplit& s, const Scene& scene) {
 }
 
 std::vector<std::string> row(const std::string& name, const std::string& white, const ErrorStatistics& st) {
-  return {name, white, number(st.mean), number(st.median), number(st.p95), number(st.max),
+  return {name, white, report_number(st.mean), report_number(st.median), report_number(st.p95), report_number(st.max),
           fmt::format("{:.2f} %", 100 * st.share_above_1)};
 }
 
@@ -108,8 +108,8 @@ ReportImage delta_E_map(const ErrorMeasure& m, const Scene& scene, const std::ve
                         double scale, const std::string& caption) {
   const std::size_t above = count_above(m.delta_E00, coverage, scale);
   return report_image(heat_map_with_colour_bar(m.delta_E00, scene.width, scene.height, scale, "ΔE00"),
-                      fmt::format("{}; 0 to {}{}", caption, number(scale),
-                                  above == 0 ? std::string() : fmt::format(", {} pixels above, shown at {}", above, number(scale))));
+                      fmt::format("{}; 0 to {}{}", caption, report_number(scale),
+                                  above == 0 ? std::string() : fmt::format(", {} pixels above, shown at {}", above, report_number(scale))));
 }
 
 void write_report(const std::string& directory, const std::string& scene_path, const Scene& scene,
@@ -166,8 +166,8 @@ void write_report(const std::string& directory, const std::string& scene_path, c
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const ErrorStatistics& a = c.total.absolute.per_object[i];
     const ErrorStatistics& b = c.total.adapted.per_object[i];
-    object_rows.push_back({scene.objects[i].name, std::to_string(a.count), number(a.mean), number(a.p95), number(a.max),
-                           number(b.mean), number(b.p95), number(b.max)});
+    object_rows.push_back({scene.objects[i].name, std::to_string(a.count), report_number(a.mean), report_number(a.p95), report_number(a.max),
+                           report_number(b.mean), report_number(b.p95), report_number(b.max)});
   }
   report.add_table({"object", "pixels in front", "absolute mean", "absolute p95", "absolute max", "adapted mean",
                     "adapted p95", "adapted max"},
@@ -176,16 +176,16 @@ void write_report(const std::string& directory, const std::string& scene_path, c
   if (c.approximations.empty()) {
     report.add_paragraph("None: every λ-dependent factor of this scene is one light spectrum times one material "
                          "spectrum, so eq. (1) → (2) is exact and the RGB path equals the spectral one to rounding "
-                         "(max ΔE00 " + number(c.total.absolute.statistics.max) + ").");
+                         "(max ΔE00 " + report_number(c.total.absolute.statistics.max) + ").");
   } else {
     std::vector<std::vector<std::string>> approximation_rows;
     for (const auto& a : c.approximations) approximation_rows.push_back({a.name, a.description});
     report.add_table({"approximation", "where"}, approximation_rows);
     report.add_paragraph("The light assumption alone accounts for a mean ΔE00 of " +
-                         number(c.light_assumption.absolute.statistics.mean) + " absolute, " +
-                         number(c.light_assumption.adapted.statistics.mean) +
+                         report_number(c.light_assumption.absolute.statistics.mean) + " absolute, " +
+                         report_number(c.light_assumption.adapted.statistics.mean) +
                          " adapted; the spectral products that no RGB light choice captures (Fresnel per wavelength, "
-                         "filters) for " + number(c.spectral_products.absolute.statistics.mean) + ".");
+                         "filters) for " + report_number(c.spectral_products.absolute.statistics.mean) + ".");
   }
   report.add_heading("Settings");
   std::vector<std::vector<std::string>> settings{
@@ -194,7 +194,7 @@ void write_report(const std::string& directory, const std::string& scene_path, c
       {"wavelengths", scene.wavelengths.to_string()},
       {"RGB light assumption", to_string(c.assumption)},
       {"display", display.mode == DisplayMode::Paper ? "paper" : "colorimetric sRGB, adopted white " + display.adopted_white + ", " + to_string(display.adaptation)},
-      {"ΔE00 map scale", o.auto_scale ? "automatic: " + number(scale) : number(scale)},
+      {"ΔE00 map scale", o.auto_scale ? "automatic: " + report_number(scale) : report_number(scale)},
       {"render time", fmt::format("spectral {:.3f} s, rgb {:.3f} s", c.seconds_spectral, c.seconds_rgb)}};
   for (std::size_t e = 0; e < scene.lights.size(); ++e)
     settings.push_back({"light " + std::to_string(e),

@@ -120,18 +120,25 @@ void check_size(int width, int height) {
 struct LegendEntry {
   std::string name;
   std::string colour;
-  std::string dash;  // SVG stroke-dasharray, empty: solid
+  std::string dash;    // SVG stroke-dasharray, empty: solid
+  double width = 1.8;  // stroke width
 };
 
 std::string dash_attribute(const std::string& dash) {
   return dash.empty() ? std::string() : " stroke-dasharray=\"" + dash + "\"";
 }
 
-// Line styles by series index: solid, then dashed and dotted patterns, so that a curve drawn
-// over an identical one (Schlick and Schlick-RGB in the atlas) leaves both visible.
+// Line styles by series index: solid, then dashed and dotted patterns, and each series drawn
+// thinner than the one before (series_width), so that a curve drawn over an identical one
+// (Schlick and Schlick-RGB in the atlas) leaves the one below visible around and between its
+// dashes.
 const std::string& series_dash(std::size_t k) {
   static const std::array<std::string, 4> dashes = {"", "7 4", "2 3", "10 3 2 3"};
   return dashes[k % dashes.size()];
+}
+
+double series_width(std::size_t k, std::size_t count) {
+  return 1.5 + 0.6 * static_cast<double>(count - 1 - std::min(k, count - 1));
 }
 
 // Width of the legend column for these names at 12 px sans-serif (about 7 px a character).
@@ -227,8 +234,8 @@ class Chart {
     for (std::size_t i = 0; i < entries.size(); ++i) {
       const double y = y0 + 9.0 + 18.0 * static_cast<double>(i);
       out_ += "<line x1=\"" + number(x0) + "\" y1=\"" + number(y) + "\" x2=\"" + number(x0 + 24) + "\" y2=\"" +
-              number(y) + "\" stroke=\"" + xml_escape(entries[i].colour) + "\" stroke-width=\"2\"" +
-              dash_attribute(entries[i].dash) + "/>\n";
+              number(y) + "\" stroke=\"" + xml_escape(entries[i].colour) + "\" stroke-width=\"" + number(entries[i].width) +
+              "\"" + dash_attribute(entries[i].dash) + "/>\n";
       out_ += "<text x=\"" + number(x0 + 30) + "\" y=\"" + number(y + 4) + "\">" + xml_escape(entries[i].name) +
               "</text>\n";
     }
@@ -257,11 +264,11 @@ class Chart {
 };
 
 std::string polyline(const std::vector<std::pair<double, double>>& points, const std::string& colour,
-                     const std::string& extra = "") {
+                     const std::string& extra = "", double width = 1.8) {
   if (points.size() == 1)
     return "<circle cx=\"" + number(points[0].first) + "\" cy=\"" + number(points[0].second) +
            "\" r=\"2.5\" fill=\"" + xml_escape(colour) + "\"/>\n";
-  std::string out = "<polyline fill=\"none\" stroke=\"" + xml_escape(colour) + "\" stroke-width=\"1.8\"" + extra +
+  std::string out = "<polyline fill=\"none\" stroke=\"" + xml_escape(colour) + "\" stroke-width=\"" + number(width) + "\"" + extra +
                     " points=\"";
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (i > 0) out += ' ';
@@ -356,7 +363,7 @@ std::string svg_line_plot(const std::vector<SvgSeries>& series, const SvgAxes& a
   std::vector<LegendEntry> legend;
   for (std::size_t k = 0; k < series.size(); ++k)
     legend.push_back({series[k].name, series[k].colour.empty() ? kTab10[k % kTab10.size()] : series[k].colour,
-                      series_dash(k)});
+                      series_dash(k), series_width(k, series.size())});
   std::vector<LegendEntry> named = legend;
   std::erase_if(named, [](const LegendEntry& entry) { return entry.name.empty(); });
   if (!axes.legend) named.clear();
@@ -375,7 +382,7 @@ std::string svg_line_plot(const std::vector<SvgSeries>& series, const SvgAxes& a
       if (ok) {
         run.emplace_back(clamp_px(chart.px(s.x[i])), clamp_px(chart.py(s.y[i])));
       } else if (!run.empty()) {
-        group += polyline(run, colour, dash_attribute(legend[k].dash));
+        group += polyline(run, colour, dash_attribute(legend[k].dash), legend[k].width);
         run.clear();
       }
     }

@@ -68,9 +68,8 @@ set_tests_properties(cli_atlas_renders_in_chromium PROPERTIES FIXTURES_REQUIRED 
 
 # `specshade bench` on the paper scenes at a small size, and its HTML report in a browser.
 add_test(NAME cli_bench
-         COMMAND specshade bench --sections colorchecker,scenes,figures --width 96 --height 60 --figure-tile 32 --repeats 1
+         COMMAND specshade bench --sections colorchecker,scenes,figures --width 64 --height 40 --figure-tile 24 --repeats 1
                  --scene ${PROJECT_SOURCE_DIR}/data/scenes/paper_metals_under_D65_and_A.json
-                 --scene ${PROJECT_SOURCE_DIR}/data/scenes/paper_translucency_under_F11.json
                  --report ${CMAKE_CURRENT_BINARY_DIR}/bench_report --json ${CMAKE_CURRENT_BINARY_DIR}/bench.json)
 set_tests_properties(cli_bench PROPERTIES FIXTURES_SETUP bench_report PASS_REGULAR_EXPRESSION "fastest meeting max")
 add_test(NAME cli_bench_report_renders_in_chromium

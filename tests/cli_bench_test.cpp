@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "cli/commands.hpp"
+#include "cli/run.hpp"
 #include "image/exr_io.hpp"
 #include "temporary_directory.hpp"
 
@@ -32,6 +32,25 @@ class CliBench : public ::testing::Test {
   std::string path(const std::string& name) const { return dir_.file(name); }
   test_support::TemporaryDirectory dir_;
 };
+
+// --quick: one repeat and small renders unless given, progress on stderr for every item.
+TEST_F(CliBench, QuickRunReportsProgress) {
+  std::string out, err;
+  ASSERT_EQ(run_bench_cli({"bench", "--quick", "--sections", "scenes,figures", "--scene",
+                           scene_file("paper_colours_under_A.json"), "--json", path("quick.json")},
+                          &out, &err),
+            0)
+      << err;
+  EXPECT_NE(err.find("scene " + scene_file("paper_colours_under_A.json") + " (1 of 1, at "), std::string::npos) << err;
+  EXPECT_NE(err.find("fig05 (1 of 9, at "), std::string::npos) << err;
+  EXPECT_NE(err.find("fig13 (9 of 9, at "), std::string::npos) << err;
+  EXPECT_NE(out.find("(96 x 60)"), std::string::npos) << out;  // --quick's scene size
+  EXPECT_NE(out.find("all tiles, 48 px"), std::string::npos) << out;
+  // The defaults are in --help.
+  ASSERT_EQ(run_bench_cli({"bench", "--help"}, &out, &err), 0);
+  for (const char* shown : {"--repeats", "=5", "--figure-tile", "=160", "--quick"})
+    EXPECT_NE(out.find(shown), std::string::npos) << shown << "\n" << out;
+}
 
 TEST_F(CliBench, ScenesAndFiguresTablesWithPicks) {
   std::string out, err;
@@ -77,7 +96,8 @@ TEST_F(CliBench, ScenesAndFiguresTablesWithPicks) {
 
 TEST_F(CliBench, BatchSectionReportsTheRatioToThePlainProduct) {
   std::string out, err;
-  ASSERT_EQ(run_bench_cli({"bench", "--sections", "batch", "--json", path("batch.json")}, &out, &err), 0) << err;
+  ASSERT_EQ(run_bench_cli({"bench", "--quick", "--sections", "batch", "--json", path("batch.json")}, &out, &err), 0) << err;
+  EXPECT_NE(out.find("median of 3,"), std::string::npos) << out;
   std::ifstream in(path("batch.json"));
   const nlohmann::json j = nlohmann::json::parse(in);
   ASSERT_EQ(j["batch"].size(), 4u);

@@ -1,7 +1,10 @@
 // `specshade render` and `specshade figures` in-process: real EXR and PNG files, read back.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "cli_run.hpp"
 #include "image/exr_io.hpp"
@@ -18,6 +21,12 @@ int run_cli(std::vector<std::string> args, std::string* err_text = nullptr) {
   return r.status;
 }
 
+// A scene of tests/data/scenes/ (a path, not string concatenation: GCC 12 warns falsely about
+// operator+ on strings here, PR 105329).
+std::string test_scene(const char* name) {
+  return (std::filesystem::path(SPECSHADE_TEST_DIR) / "data" / "scenes" / name).string();
+}
+
 class CliRender : public ::testing::Test {
  protected:
   std::string path(const std::string& name) const { return dir_.file(name); }
@@ -25,7 +34,7 @@ class CliRender : public ::testing::Test {
 };
 
 TEST_F(CliRender, RendersASceneToExrPngAndSpectralExr) {
-  const std::string scene = std::string(SPECSHADE_TEST_DIR) + "/data/scenes/figure9_translucent.json";
+  const std::string scene = test_scene("figure9_translucent.json");
   std::string err;
   ASSERT_EQ(run_cli({"render", scene, "--path", "spectral", "-o", path("a.exr"), "--png", path("a.png"), "--spectral-exr",
                      path("s.exr")}, &err), 0) << err;
@@ -48,10 +57,50 @@ TEST_F(CliRender, BadSceneOrOutputFailsWithoutWriting) {
   EXPECT_EQ(run_cli({"render", path("missing.json"), "-o", path("b.exr")}, &err), 1);
   EXPECT_NE(err.find("missing.json"), std::string::npos) << err;
   EXPECT_FALSE(std::filesystem::exists(path("b.exr")));
-  const std::string scene = std::string(SPECSHADE_TEST_DIR) + "/data/scenes/minimal.json";
+  const std::string scene = test_scene("minimal.json");
   EXPECT_EQ(run_cli({"render", scene, "-o", path("no/such/dir/b.exr")}, &err), 1);
   EXPECT_EQ(run_cli({"render", scene, "--path", "rgb", "--spectral-exr", path("s.exr"), "-o", path("b.exr")}, &err), 1);
   EXPECT_NE(err.find("--spectral-exr needs --path spectral"), std::string::npos) << err;
+}
+
+// -o OUT.png writes the displayed image (never an EXR under a .png name) and nothing else;
+// it equals the --png of the same render.
+TEST_F(CliRender, OutputNamedPngIsThePngOfTheDisplay) {
+  const std::string scene = test_scene("minimal.json");
+  std::string err;
+  ASSERT_EQ(run_cli({"render", scene, "--path", "rgb", "-o", path("only.png")}, &err), 0) << err;
+  ASSERT_EQ(run_cli({"render", scene, "--path", "rgb", "-o", path("b.exr"), "--png", path("b.png")}, &err), 0) << err;
+  const auto only = read_png_rgb8(path("only.png"));
+  const auto both = read_png_rgb8(path("b.png"));
+  ASSERT_EQ(only.image.width(), both.image.width());
+  EXPECT_TRUE(std::equal(only.image.data(), only.image.data() + 3 * only.image.pixel_count(), both.image.data()));
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir_.root()), std::filesystem::directory_iterator{}), 3);
+  // --display paper gives other bytes than the default colorimetric display.
+  ASSERT_EQ(run_cli({"render", scene, "--path", "rgb", "-o", path("paper.png"), "--display", "paper"}, &err), 0) << err;
+  const auto paper = read_png_rgb8(path("paper.png"));
+  EXPECT_FALSE(std::equal(paper.image.data(), paper.image.data() + 3 * paper.image.pixel_count(), only.image.data()));
+  EXPECT_EQ(run_cli({"render", scene, "-o", path("x.png"), "--adopted-white", "D99"}, &err), 1);
+  EXPECT_NE(err.find("--adopted-white"), std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(path("x.png")));
+}
+
+// compare --exr: the two renders and the six ΔE00 maps as float OpenEXR; the JSON carries
+// the absolute statistics as before, and `adapted` and `per_object` beside them.
+TEST_F(CliRender, CompareWritesExrsAndAdaptedMetrics) {
+  const std::string scene = test_scene("minimal.json");
+  std::string err;
+  ASSERT_EQ(run_cli({"compare", scene, "--report", path("report"), "--exr", path("exr"), "--json", path("m.json")}, &err), 0)
+      << err;
+  for (const char* name : {"spectral.exr", "rgb.exr", "dE00_spectral_vs_rgb_absolute.exr", "dE00_spectral_vs_rgb_adapted.exr",
+                           "dE00_light_assumption_absolute.exr", "dE00_light_assumption_adapted.exr",
+                           "dE00_spectral_products_absolute.exr", "dE00_spectral_products_adapted.exr"})
+    EXPECT_TRUE(std::filesystem::exists(path(std::string("exr/") + name))) << name;
+  EXPECT_EQ(read_exr_rgb(path("exr/spectral.exr")).image.width(), read_exr_rgb(path("exr/rgb.exr")).image.width());
+  std::ifstream in(path("m.json"));
+  const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const char* key : {"\"spectral_vs_rgb\"", "\"adapted\"", "\"per_object\"", "\"reference_white_XYZ\"", "\"p95\""})
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+  EXPECT_NE(err.find("adapted mean"), std::string::npos) << err;
 }
 
 TEST_F(CliRender, FiguresWritesEverySheet) {

@@ -1,12 +1,12 @@
 #pragma once
-// Test support: the specshade program run in-process (cli/commands.hpp), its exit status and
+// Test support: the specshade program run in-process (cli/run.hpp), its exit status and
 // what it wrote on stdout and stderr.
 
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "cli/commands.hpp"
+#include "cli/run.hpp"
 
 namespace specshade::test_support {
 

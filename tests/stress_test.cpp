@@ -140,7 +140,7 @@ class Inputs {
   // A cosine as a caller may pass one: mostly in [0, 1], often exactly at or a rounding
   // error outside the ends, or grazing over many decades.
   double cosine() {
-    static constexpr std::array<double, 16> kAdversarial{
+    static const std::array<double, 16> kAdversarial{
         0.0, -0.0, kDenormal, -kDenormal, 1e-300, -1e-300, 1e-16, -1e-16, 1e-8, 0.5, 1.0 - 1e-16, 1.0, kHair,
         std::nextafter(1.0, 2.0), std::nextafter(1.0, 0.0), 2.2250738585072014e-308};
     switch (index(4)) {

@@ -97,15 +97,17 @@ double index_from_normal_reflectance(double R) {
   return std::min((1.0 + s) * (1.0 + s) / (1.0 - r), kMaxIndexFromReflectance);
 }
 
-double schlick_weight(double cos_theta) { return std::pow(1.0 - clamp_cosine(cos_theta), 5.0); }
+// (1 − cos θ)⁵ as m²·m²·m (three multiplications, no std::pow); the one definition of the
+// weight, for the spectral Schlick term and for Schlick on RGB colours alike.
+double schlick_weight(double cos_theta) {
+  const double m = 1.0 - clamp_cosine(cos_theta);
+  const double m2 = m * m;
+  return m2 * m2 * m;
+}
 
 double fresnel_schlick(double cos_theta, double F0_in) {
   const double F0 = clamp_unit(F0_in);
-  // (1 − cos θ)⁵ as m²·m²·m: it may differ from schlick_weight's std::pow in the last bit, and
-  // the spectral Schlick outputs are defined with this rounding.
-  const double m = 1.0 - clamp_cosine(cos_theta);
-  const double m2 = m * m;
-  return clamp_unit(F0 + (1.0 - F0) * m2 * m2 * m);  // Schlick 1994
+  return clamp_unit(F0 + (1.0 - F0) * schlick_weight(cos_theta));  // Schlick 1994
 }
 
 namespace {

@@ -8,4 +8,7 @@ target_link_libraries(consumer PRIVATE specshade::spectral)
 if(HEADER_SOURCES)
   add_library(installed_headers OBJECT ${HEADER_SOURCES})
   target_link_libraries(installed_headers PRIVATE specshade::report)
+  # Whether each header compiles on its own is a question for the front end: parsed and
+  # checked, no code generated (no object file is written, which Ninja accepts).
+  target_compile_options(installed_headers PRIVATE -fsyntax-only)
 endif()
