@@ -395,8 +395,9 @@ std::string svg_line_plot(const std::vector<SvgSeries>& series, const SvgAxes& a
 
 // Point labels placed so that they do not overlap each other, the points or the plot's edge:
 // each label takes the first of eight positions around its point (right, left, above, below
-// and the diagonals) whose box (11 px text: 6.1 px a character, 13 px high) is free, else
-// the position overlapping least. Greedy, in the order of the points.
+// and the diagonals) whose box (11 px text: 6.6 px a character, 13 px high) is free, then the
+// same farther out (12 and 24 px, with a leader line to the point), else the position
+// overlapping least. Greedy, in the order of the points.
 std::string place_labels(const std::vector<const SvgPoint*>& points, const Chart& chart) {
   struct Box {
     double x0, y0, x1, y1;
@@ -414,23 +415,33 @@ std::string place_labels(const std::vector<const SvgPoint*>& points, const Chart
   for (const SvgPoint* p : points) {
     if (p->label.empty()) continue;
     const double x = clamp_px(chart.px(p->x)), y = clamp_px(chart.py(p->y));
-    const double w = 6.1 * static_cast<double>(p->label.size()), h = 13.0;
-    // Offsets of the box's left and top edges from the point.
+    const double w = 6.6 * static_cast<double>(p->label.size()), h = 13.0;
+    // Offsets of the box's left and top edges from the point: beside it, then (where those
+    // are taken) farther out, a free far place preferred to an overlapping near one.
     const std::array<std::pair<double, double>, 8> candidates = {
         std::pair{7.0, -h / 2}, {-7.0 - w, -h / 2}, {-w / 2, -6.0 - h}, {-w / 2, 6.0},
         {6.0, -4.0 - h},        {-6.0 - w, -4.0 - h}, {6.0, 4.0},       {-6.0 - w, 4.0}};
     Box best{};
-    double best_cost = std::numeric_limits<double>::infinity();
-    for (const auto& [dx, dy] : candidates) {
-      const Box box{x + dx, y + dy, x + dx + w, y + dy + h};
-      double cost = 0.0;
-      for (const Box& t : taken) cost += t.overlap(box);
-      // Outside the plot costs as much as its area outside.
-      cost += w * h - Box{0, 0, W, H}.overlap(box);
-      if (cost < best_cost) best_cost = cost, best = box;
-      if (cost == 0.0) break;
+    double best_cost = std::numeric_limits<double>::infinity(), best_reach = 0.0;
+    for (const double reach : {0.0, 12.0, 24.0}) {
+      for (const auto& [dx, dy] : candidates) {
+        const double ox = dx + (dx > 0 ? reach : dx + w < 0 ? -reach : 0.0);
+        const double oy = dy + (dy > 0 ? reach : dy + h < 0 ? -reach : 0.0);
+        const Box box{x + ox, y + oy, x + ox + w, y + oy + h};
+        double cost = reach;  // a small price for distance
+        for (const Box& t : taken) cost += t.overlap(box);
+        // Outside the plot (where the text would be cut) costs four times its area outside.
+        cost += 4.0 * (w * h - Box{0, 0, W, H}.overlap(box));
+        if (cost < best_cost) best_cost = cost, best = box, best_reach = reach;
+      }
+      if (best_cost <= reach) break;  // a free place at this distance
     }
     taken.push_back(best);
+    if (best_reach > 0.0) {  // set apart from its point: a leader line to the box's nearest edge
+      const double lx = std::clamp(x, best.x0, best.x1), ly = std::clamp(y, best.y0, best.y1);
+      out += "<line x1=\"" + number(x) + "\" y1=\"" + number(y) + "\" x2=\"" + number(lx) + "\" y2=\"" + number(ly) +
+             "\" stroke=\"#999999\" stroke-width=\"0.7\"/>\n";
+    }
     out += "<text x=\"" + number(best.x0) + "\" y=\"" + number(best.y1 - 3.0) + "\" font-size=\"11\">" +
            xml_escape(p->label) + "</text>\n";
   }
