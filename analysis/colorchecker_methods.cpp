@@ -1,5 +1,7 @@
 #include "analysis/colorchecker_methods.hpp"
 
+#include "analysis/timing_spread.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -222,9 +224,9 @@ double median(std::vector<double> values) {
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// Median per-spectrum time of prepared.compute over runs of `repeats` passes lasting >= min_run_seconds.
-double ns_per_spectrum(const PreparedMethod& prepared, const MethodSettings& settings) {
-  if (settings.timing_runs == 0) return std::numeric_limits<double>::quiet_NaN();
+// Per-spectrum time of prepared.compute over runs of `repeats` passes lasting >= min_run_seconds.
+TimingSpread ns_per_spectrum(const PreparedMethod& prepared, const MethodSettings& settings) {
+  if (settings.timing_runs == 0) return timing_spread({});
   std::vector<Eigen::Vector3d> out(prepared.spectrum_count());
   const auto run = [&](std::size_t repeats) {
     const auto t0 = Clock::now();
@@ -239,7 +241,7 @@ double ns_per_spectrum(const PreparedMethod& prepared, const MethodSettings& set
   std::vector<double> ns;
   for (std::size_t r = 0; r < settings.timing_runs; ++r)
     ns.push_back(run(repeats) * 1e9 / static_cast<double>(repeats * out.size()));
-  return median(ns);
+  return timing_spread(std::move(ns));
 }
 
 }  // namespace
@@ -356,7 +358,10 @@ std::vector<MethodRow> evaluate_methods(const SpectralDistribution& light, const
     row.family = method.family;
     row.parameter = method.parameter;
     row.wavelengths = prepared->wavelength_count();
-    row.ns_per_spectrum = ns_per_spectrum(*prepared, settings);
+    const TimingSpread time = ns_per_spectrum(*prepared, settings);
+    row.ns_per_spectrum = time.median;
+    row.ns_min = time.min;
+    row.ns_max = time.max;
     row.setup_ns = median(setup_ns);
     row.delta_E00_mean = stats.mean;
     row.delta_E00_p95 = stats.p95;
@@ -386,6 +391,16 @@ std::optional<MethodRow> fastest_within_tolerance(std::span<const MethodRow> row
   }
   if (best == nullptr) return std::nullopt;
   return *best;
+}
+
+std::vector<MethodRow> tied_within_tolerance(std::span<const MethodRow> rows, const MethodRow& best, double max_delta_E00) {
+  std::vector<MethodRow> out;
+  const TimingSpread best_time{best.ns_per_spectrum, best.ns_min, best.ns_max};
+  for (const MethodRow& row : rows) {
+    if (row.name == best.name || !std::isfinite(row.ns_per_spectrum) || !(row.delta_E00_max <= max_delta_E00)) continue;
+    if (tied(best_time, TimingSpread{row.ns_per_spectrum, row.ns_min, row.ns_max})) out.push_back(row);
+  }
+  return out;
 }
 
 std::string format_method_table(std::span<const MethodRow> rows) {

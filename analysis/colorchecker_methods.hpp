@@ -112,6 +112,7 @@ struct MethodRow {
   std::size_t parameter = 0;
   std::size_t wavelengths = 0;   // per spectrum (coefficients for Peercy)
   double ns_per_spectrum = 0.0;  // median time per output colour (a patch; for scenes a pixel); NaN when not timed
+  double ns_min = 0.0, ns_max = 0.0;  // the fastest and the slowest timed run (the spread beside the median)
   double setup_ns = 0.0;         // median time of prepare_method (the whole set)
   double delta_E00_mean = 0.0;   // against the 1 nm reference, over the reflectances
   double delta_E00_p95 = 0.0;    // numpy's linear percentile (error_statistics.hpp)
@@ -129,6 +130,11 @@ std::vector<MethodRow> evaluate_colorchecker_methods(const SpectralDistribution&
 // delta_E00_max <= max_delta_E00, or nullopt when none is. Rows with a non-finite time or
 // error are skipped. Throws InvalidArgument for a negative or non-finite tolerance.
 std::optional<MethodRow> fastest_within_tolerance(std::span<const MethodRow> rows, double max_delta_E00);
+
+// The other rows meeting the tolerance whose time is tied with best's (timing_spread.hpp: the
+// medians closer than the larger spread): where there are any, the runs cannot tell which of
+// them is the fastest.
+std::vector<MethodRow> tied_within_tolerance(std::span<const MethodRow> rows, const MethodRow& best, double max_delta_E00);
 
 // A fixed-width text table of the rows, one line each, with a header line.
 std::string format_method_table(std::span<const MethodRow> rows);

@@ -1,5 +1,7 @@
 #include "analysis/scene_methods.hpp"
 
+#include "analysis/timing_spread.hpp"
+
 #include <algorithm>
 #include <functional>
 #include <memory>
@@ -39,22 +41,35 @@ double median(std::vector<double> v) {
   return percentile_linear(v, 50.0);
 }
 
-// Renders `runs` times; the median times per pixel of the whole render and of its set-up.
+// Timings of several methods on one scene, measured interleaved: round r renders every
+// method once, in turn (A B C … A B C …), so that a change in the machine's load over the
+// rounds reaches every method alike instead of whichever ran at that moment. Per method: the
+// spread of (set-up + shading) / pixels over the rounds and the median set-up time.
 struct Timed {
   Render render;  // the last of the runs
-  double ns_per_pixel = 0, setup_ns = 0;
+  TimingSpread ns_per_pixel;
+  double setup_ns = 0;
+  std::vector<double> totals_seconds;  // one per round, in round order
 };
 
-Timed timed(const std::function<Render(const Scene&)>& run, const Scene& scene, std::size_t runs) {
-  std::vector<double> totals, setups;
-  std::optional<Render> last;
-  for (std::size_t r = 0; r < std::max<std::size_t>(runs, 1); ++r) {
-    last.emplace(run(scene));
-    totals.push_back(last->setup_seconds + last->pixel_seconds);
-    setups.push_back(last->setup_seconds);
+std::vector<Timed> timed_interleaved(const std::vector<std::function<Render(const Scene&)>>& runs, const Scene& scene,
+                                     std::size_t rounds) {
+  std::vector<std::vector<double>> totals(runs.size()), setups(runs.size());
+  std::vector<std::optional<Render>> last(runs.size());
+  for (std::size_t r = 0; r < std::max<std::size_t>(rounds, 1); ++r)
+    for (std::size_t m = 0; m < runs.size(); ++m) {
+      last[m].emplace(runs[m](scene));
+      totals[m].push_back(last[m]->setup_seconds + last[m]->pixel_seconds);
+      setups[m].push_back(last[m]->setup_seconds);
+    }
+  const double ns_per_second_pixel = 1e9 / (static_cast<double>(scene.width) * scene.height);
+  std::vector<Timed> out;
+  for (std::size_t m = 0; m < runs.size(); ++m) {
+    std::vector<double> ns;
+    for (const double t : totals[m]) ns.push_back(t * ns_per_second_pixel);
+    out.push_back({std::move(*last[m]), timing_spread(std::move(ns)), median(setups[m]) * 1e9, totals[m]});
   }
-  const double pixels = static_cast<double>(scene.width) * scene.height;
-  return {std::move(*last), median(totals) * 1e9 / pixels, median(setups) * 1e9};
+  return out;
 }
 
 ErrorStatistics delta_E00(const Render& reference, const Render& test) {
@@ -124,15 +139,22 @@ Scene resized(Scene scene, int width, int height) {
 std::vector<MethodRow> evaluate_scene_methods(const Scene& scene_in, const SceneMethodSettings& settings) {
   const Scene scene = resized(scene_in, settings.width, settings.height);
   const Render reference = brute_force(scene, 1.0, settings);
+  const std::vector<SceneMethod> methods = scene_methods(scene, settings);
+  std::vector<std::function<Render(const Scene&)>> runs;
+  for (const SceneMethod& m : methods) runs.emplace_back([&m](const Scene& sc) { return m.run(sc); });
+  const std::vector<Timed> times = timed_interleaved(runs, scene, settings.timing_runs);
   std::vector<MethodRow> rows;
-  for (const SceneMethod& m : scene_methods(scene, settings)) {
-    const Timed t = timed([&m](const Scene& sc) { return m.run(sc); }, scene, settings.timing_runs);
+  for (std::size_t i = 0; i < methods.size(); ++i) {
+    const SceneMethod& m = methods[i];
+    const Timed& t = times[i];
     const ErrorStatistics e = delta_E00(reference, t.render);
     MethodRow row;
     row.name = m.name;
     row.family = m.family;
     row.parameter = m.parameter;
-    row.ns_per_spectrum = t.ns_per_pixel;
+    row.ns_per_spectrum = t.ns_per_pixel.median;
+    row.ns_min = t.ns_per_pixel.min;
+    row.ns_max = t.ns_per_pixel.max;
     row.setup_ns = t.setup_ns;
     row.delta_E00_mean = e.mean;
     row.delta_E00_p95 = e.p95;
@@ -146,19 +168,25 @@ FigurePathRow evaluate_figure_paths(const PaperFigure& figure, const SceneMethod
   FigurePathRow row;
   row.figure = figure.id;
   double rgb_ns = 0, exact_ns = 0, brute_ns = 0;
+  const std::size_t rounds = std::max<std::size_t>(settings.timing_runs, 1);
+  std::vector<double> rgb_round_seconds(rounds, 0.0), exact_round_seconds(rounds, 0.0);
   for (const FigureTile& tile : figure.tiles) {
     const Scene& scene = tile.scene;
     const double pixels = static_cast<double>(scene.width) * scene.height;
-    const Timed reference = timed([&](const Scene& sc) { return brute_force(sc, 1.0, settings); }, scene, settings.timing_runs);
-    const Timed rgb = timed([&](const Scene& sc) { return render(sc, options(RGBPath{}, settings)); }, scene,
-                            settings.timing_runs);
-    const Timed exact =
-        timed([&](const Scene& sc) { return render(sc, options(ExactPath{settings.exact_tolerance}, settings)); }, scene,
-              settings.timing_runs);
+    const std::vector<Timed> t = timed_interleaved(
+        {[&](const Scene& sc) { return brute_force(sc, 1.0, settings); },
+         [&](const Scene& sc) { return render(sc, options(RGBPath{}, settings)); },
+         [&](const Scene& sc) { return render(sc, options(ExactPath{settings.exact_tolerance}, settings)); }},
+        scene, rounds);
+    const Timed &reference = t[0], &rgb = t[1], &exact = t[2];
     row.pixels += static_cast<std::size_t>(pixels);
-    brute_ns += reference.ns_per_pixel * pixels;
-    rgb_ns += rgb.ns_per_pixel * pixels;
-    exact_ns += exact.ns_per_pixel * pixels;
+    brute_ns += reference.ns_per_pixel.median * pixels;
+    rgb_ns += rgb.ns_per_pixel.median * pixels;
+    exact_ns += exact.ns_per_pixel.median * pixels;
+    for (std::size_t r = 0; r < rounds; ++r) {
+      rgb_round_seconds[r] += rgb.totals_seconds[r];
+      exact_round_seconds[r] += exact.totals_seconds[r];
+    }
     row.rgb_delta_E00_max = std::max(row.rgb_delta_E00_max, delta_E00(reference.render, rgb.render).max);
     row.exact_delta_E00_max = std::max(row.exact_delta_E00_max, delta_E00(reference.render, exact.render).max);
   }
@@ -167,6 +195,10 @@ FigurePathRow evaluate_figure_paths(const PaperFigure& figure, const SceneMethod
   row.exact_ns_per_pixel = exact_ns / n;
   row.brute_force_1nm_ns_per_pixel = brute_ns / n;
   row.exact_over_rgb = row.exact_ns_per_pixel / row.rgb_ns_per_pixel;
+  // The ratio within each round (the two paths measured back to back), and its spread.
+  std::vector<double> ratios;
+  for (std::size_t r = 0; r < rounds; ++r) ratios.push_back(exact_round_seconds[r] / rgb_round_seconds[r]);
+  row.exact_over_rgb_per_round = timing_spread(std::move(ratios));
   return row;
 }
 

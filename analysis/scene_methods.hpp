@@ -2,8 +2,10 @@
 // Run time against error of the evaluation paths and spectral sampling methods on a scene
 // against the brute force at 1 nm (the spectral path on 1 nm over the scene's
 // range). Each method renders the whole image; its time per pixel is the median over
-// repeated renders of (set-up + shading) / pixels, with the renderer's threads; ΔE00 over the
-// covered pixels (CIELAB relative to the display white E, as `specshade compare`).
+// repeated renders of (set-up + shading) / pixels, with the renderer's threads, the methods
+// measured interleaved (round r renders each once, in turn) and the spread over the rounds
+// kept beside the median (MethodRow::ns_min, ns_max); ΔE00 over the covered pixels (CIELAB
+// relative to the display white E, as `specshade compare`).
 //
 // Methods: RGB shortcut with white lights (the paper's assumption) and with every light's own
 // spectrum; brute force 1, 5, 10, 20 nm; ASTM E2022 weights of illuminant E at 10 and 20 nm
@@ -18,6 +20,7 @@
 
 #include "analysis/colorchecker_methods.hpp"
 #include "analysis/paper_figures.hpp"
+#include "analysis/timing_spread.hpp"
 #include "shading/scene/scene.hpp"
 
 namespace specshade {
@@ -40,7 +43,8 @@ struct FigurePathRow {
   std::string figure;
   std::size_t pixels = 0;
   double rgb_ns_per_pixel = 0, exact_ns_per_pixel = 0, brute_force_1nm_ns_per_pixel = 0;
-  double exact_over_rgb = 0;
+  double exact_over_rgb = 0;             // of the median times per pixel
+  TimingSpread exact_over_rgb_per_round;  // the ratio within each round (measured back to back)
   double rgb_delta_E00_max = 0, exact_delta_E00_max = 0;
 };
 FigurePathRow evaluate_figure_paths(const PaperFigure& figure, const SceneMethodSettings& settings = {});

@@ -110,15 +110,18 @@ std::vector<BatchRow> run_batch(int repeats) {
 
 std::string table_number(double v) { return fmt::format("{:.3g}", v); }
 
+std::string spread_text(const MethodRow& r) { return table_number(r.ns_min) + "–" + table_number(r.ns_max); }
+
 std::vector<std::string> method_cells(const MethodRow& r) {
-  return {r.name, table_number(r.ns_per_spectrum), table_number(r.setup_ns * 1e-3), table_number(r.delta_E00_mean), table_number(r.delta_E00_p95),
-          table_number(r.delta_E00_max)};
+  return {r.name, table_number(r.ns_per_spectrum), spread_text(r), table_number(r.setup_ns * 1e-3),
+          table_number(r.delta_E00_mean), table_number(r.delta_E00_p95), table_number(r.delta_E00_max)};
 }
 
 nlohmann::json method_json(const MethodRow& r) {
   return {{"method", r.name},        {"family", to_string(r.family)},   {"parameter", r.parameter},
-          {"ns_per_item", r.ns_per_spectrum}, {"setup_ns", r.setup_ns}, {"dE00_mean", r.delta_E00_mean},
-          {"dE00_p95", r.delta_E00_p95}, {"dE00_max", r.delta_E00_max}};
+          {"ns_per_item", r.ns_per_spectrum}, {"ns_per_item_min", r.ns_min}, {"ns_per_item_max", r.ns_max},
+          {"setup_ns", r.setup_ns}, {"dE00_mean", r.delta_E00_mean}, {"dE00_p95", r.delta_E00_p95},
+          {"dE00_max", r.delta_E00_max}};
 }
 
 // One colour per method family (matplotlib's tab10).
@@ -161,24 +164,41 @@ struct Table {
 
 void print_table(std::ostream& out, const Table& t) {
   out << "\n## " << t.title << "\n";
-  out << fmt::format("{:<28} {:>12} {:>12} {:>10} {:>10} {:>10}\n", "method", t.unit, "setup us", "dE00 mean", "p95", "max");
+  out << fmt::format("{:<28} {:>12} {:>21} {:>12} {:>10} {:>10} {:>10}\n", "method", t.unit, "min-max", "setup us",
+                     "dE00 mean", "p95", "max");
   for (const MethodRow& r : t.rows)
-    out << fmt::format("{:<28} {:>12.4g} {:>12.4g} {:>10.3g} {:>10.3g} {:>10.3g}\n", r.name, r.ns_per_spectrum,
-                       r.setup_ns * 1e-3, r.delta_E00_mean, r.delta_E00_p95, r.delta_E00_max);
+    out << fmt::format("{:<28} {:>12.4g} {:>10.4g}-{:<10.4g} {:>12.4g} {:>10.3g} {:>10.3g} {:>10.3g}\n", r.name,
+                       r.ns_per_spectrum, r.ns_min, r.ns_max, r.setup_ns * 1e-3, r.delta_E00_mean, r.delta_E00_p95,
+                       r.delta_E00_max);
 }
 
-// The fastest row per tolerance; the check that no faster row meets it is by construction
-// (fastest_within_tolerance), repeated here so the printed claim is verified.
-std::vector<std::pair<double, std::optional<MethodRow>>> picks(const std::vector<MethodRow>& rows,
-                                                               const std::vector<double>& tolerances) {
-  std::vector<std::pair<double, std::optional<MethodRow>>> out;
+// The fastest row per tolerance, and the rows tied with it (their medians closer than the
+// spread of the runs: the pick is then not a measured fact); the check that no faster row
+// meets the tolerance is by construction (fastest_within_tolerance), repeated here so the
+// printed claim is verified.
+struct Pick {
+  double tolerance = 0;
+  std::optional<MethodRow> best;
+  std::vector<MethodRow> tied;
+  std::string text() const {
+    if (!best) return "none";
+    std::string t = best->name;
+    for (std::size_t i = 0; i < tied.size(); ++i) t += (i == 0 ? " (tied with " : ", ") + tied[i].name;
+    return tied.empty() ? t : t + ")";
+  }
+};
+
+std::vector<Pick> picks(const std::vector<MethodRow>& rows, const std::vector<double>& tolerances) {
+  std::vector<Pick> out;
   for (double tol : tolerances) {
-    const auto best = fastest_within_tolerance(rows, tol);
-    if (best)
+    Pick pick{tol, fastest_within_tolerance(rows, tol), {}};
+    if (pick.best) {
       for (const MethodRow& r : rows)
-        if (r.delta_E00_max <= tol && r.ns_per_spectrum < best->ns_per_spectrum)
+        if (r.delta_E00_max <= tol && r.ns_per_spectrum < pick.best->ns_per_spectrum)
           throw Error("bench: " + r.name + " meets the tolerance faster than the pick");
-    out.emplace_back(tol, best);
+      pick.tied = tied_within_tolerance(rows, *pick.best, tol);
+    }
+    out.push_back(std::move(pick));
   }
   return out;
 }
@@ -235,9 +255,11 @@ Command add_bench_command(CLI::App& app) {
 
             nlohmann::json j;
             HtmlReport report("specshade bench: run time against error");
-            report.add_paragraph("Every method's time (median of repeated runs in this process) against its ΔE00 to the "
-                                 "1 nm brute force. Points on the drawn front are Pareto-optimal: no other method is "
-                                 "both faster and more accurate.");
+            report.add_paragraph("Every method's time (median of repeated runs in this process, with the fastest and "
+                                 "slowest run beside it; scene methods measured interleaved, one render of each in turn "
+                                 "per round) against its ΔE00 to the 1 nm brute force. Points on the drawn front are "
+                                 "Pareto-optimal: no other method is both faster and more accurate. A pick whose time "
+                                 "is within the spread of another method meeting the tolerance is reported as tied.");
             if (has("batch")) {
               err << "specshade bench: batch conversion (at " << elapsed() << ")\n";
               const int batch_repeats = o->quick ? 3 : 15;
@@ -278,9 +300,13 @@ Command add_bench_command(CLI::App& app) {
               for (const MethodRow& r : t.rows) rows.push_back(method_json(r));
               nlohmann::json chosen = nlohmann::json::array();
               out << "fastest meeting max ΔE00 <=";
-              for (const auto& [tol, best] : picks(t.rows, o->tolerances)) {
-                out << fmt::format(" {}: {};", tol, best ? best->name : "none");
-                chosen.push_back({{"tolerance", tol}, {"method", best ? nlohmann::json(best->name) : nlohmann::json()}});
+              for (const Pick& pick : picks(t.rows, o->tolerances)) {
+                out << fmt::format(" {}: {};", pick.tolerance, pick.text());
+                nlohmann::json tied_names = nlohmann::json::array();
+                for (const MethodRow& r : pick.tied) tied_names.push_back(r.name);
+                chosen.push_back({{"tolerance", pick.tolerance},
+                                  {"method", pick.best ? nlohmann::json(pick.best->name) : nlohmann::json()},
+                                  {"tied_with", tied_names}});
               }
               out << "\n";
               j["tables"].push_back({{"title", t.title}, {"unit", t.unit}, {"rows", rows}, {"picks", chosen}});
@@ -288,18 +314,20 @@ Command add_bench_command(CLI::App& app) {
               report.add_svg(pareto_plot(t.rows, t.title, t.unit + " (log)"));
               std::vector<std::vector<std::string>> cells;
               for (const MethodRow& r : t.rows) cells.push_back(method_cells(r));
-              report.add_table({"method", t.unit, "set-up µs", "ΔE00 mean", "p95", "max"}, cells);
+              report.add_table({"method", t.unit, "min–max of the runs", "set-up µs", "ΔE00 mean", "p95", "max"}, cells);
               std::vector<std::vector<std::string>> pick_cells;
-              for (const auto& [tol, best] : picks(t.rows, o->tolerances))
-                pick_cells.push_back({table_number(tol), best ? best->name : "none", best ? table_number(best->ns_per_spectrum) : "",
-                                      best ? table_number(best->delta_E00_max) : ""});
+              for (const Pick& pick : picks(t.rows, o->tolerances))
+                pick_cells.push_back({table_number(pick.tolerance), pick.text(),
+                                      pick.best ? table_number(pick.best->ns_per_spectrum) : "",
+                                      pick.best ? table_number(pick.best->delta_E00_max) : ""});
               report.add_table({"max ΔE00 tolerance", "fastest method meeting it", t.unit, "its max ΔE00"}, pick_cells);
             }
             if (has("figures")) {
               err << "specshade bench: paper figures (at " << elapsed() << ")\n";
               out << "\n## Paper figures: exact path against the RGB shortcut (all tiles, " << o->figure_tile << " px)\n";
-              out << fmt::format("{:<8} {:>8} {:>12} {:>12} {:>12} {:>10} {:>12} {:>12}\n", "figure", "pixels", "rgb ns/px",
-                                 "exact ns/px", "1 nm ns/px", "exact/rgb", "exact dE max", "rgb dE max");
+              out << fmt::format("{:<8} {:>8} {:>12} {:>12} {:>12} {:>10} {:>15} {:>12} {:>12}\n", "figure", "pixels",
+                                 "rgb ns/px", "exact ns/px", "1 nm ns/px", "exact/rgb", "per round", "exact dE max",
+                                 "rgb dE max");
               std::vector<std::vector<std::string>> cells;
               const std::vector<PaperFigure> figures = paper_figures(o->figure_tile);
               for (std::size_t index = 0; index < figures.size(); ++index) {
@@ -307,13 +335,18 @@ Command add_bench_command(CLI::App& app) {
                 err << "specshade bench: " << f.id << " (" << index + 1 << " of " << figures.size() << ", at " << elapsed()
                     << ")\n";
                 const FigurePathRow r = evaluate_figure_paths(f, settings);
-                out << fmt::format("{:<8} {:>8} {:>12.4g} {:>12.4g} {:>12.4g} {:>10.3f} {:>12.3g} {:>12.3g}\n", r.figure, r.pixels,
-                                   r.rgb_ns_per_pixel, r.exact_ns_per_pixel, r.brute_force_1nm_ns_per_pixel, r.exact_over_rgb,
-                                   r.exact_delta_E00_max, r.rgb_delta_E00_max);
+                out << fmt::format("{:<8} {:>8} {:>12.4g} {:>12.4g} {:>12.4g} {:>10.3f} {:>7.3f}-{:<7.3f} {:>12.3g} {:>12.3g}\n",
+                                   r.figure, r.pixels, r.rgb_ns_per_pixel, r.exact_ns_per_pixel,
+                                   r.brute_force_1nm_ns_per_pixel, r.exact_over_rgb, r.exact_over_rgb_per_round.min,
+                                   r.exact_over_rgb_per_round.max, r.exact_delta_E00_max, r.rgb_delta_E00_max);
                 j["figures"].push_back({{"figure", r.figure}, {"pixels", r.pixels}, {"rgb_ns_per_pixel", r.rgb_ns_per_pixel},
                                         {"exact_ns_per_pixel", r.exact_ns_per_pixel},
                                         {"brute_force_1nm_ns_per_pixel", r.brute_force_1nm_ns_per_pixel},
-                                        {"exact_over_rgb", r.exact_over_rgb}, {"exact_dE00_max", r.exact_delta_E00_max},
+                                        {"exact_over_rgb", r.exact_over_rgb},
+                                        {"exact_over_rgb_per_round", {{"median", r.exact_over_rgb_per_round.median},
+                                                                      {"min", r.exact_over_rgb_per_round.min},
+                                                                      {"max", r.exact_over_rgb_per_round.max}}},
+                                        {"exact_dE00_max", r.exact_delta_E00_max},
                                         {"rgb_dE00_max", r.rgb_delta_E00_max}});
                 cells.push_back({r.figure, std::to_string(r.pixels), table_number(r.rgb_ns_per_pixel), table_number(r.exact_ns_per_pixel),
                                  table_number(r.brute_force_1nm_ns_per_pixel), table_number(r.exact_over_rgb), table_number(r.exact_delta_E00_max)});

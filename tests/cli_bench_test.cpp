@@ -68,6 +68,9 @@ TEST_F(CliBench, ScenesAndFiguresTablesWithPicks) {
   bool exact_found = false;
   for (const auto& r : rows) {
     EXPECT_GT(r["ns_per_item"].get<double>(), 0.0) << r["method"];
+    // The spread of the runs brackets the median.
+    EXPECT_LE(r["ns_per_item_min"].get<double>(), r["ns_per_item"].get<double>()) << r["method"];
+    EXPECT_GE(r["ns_per_item_max"].get<double>(), r["ns_per_item"].get<double>()) << r["method"];
     if (r["method"] == "brute force 1 nm") {
       EXPECT_EQ(r["dE00_max"].get<double>(), 0.0);
     }
@@ -88,8 +91,22 @@ TEST_F(CliBench, ScenesAndFiguresTablesWithPicks) {
     if (r["dE00_max"].get<double>() <= 1e-3) {
       EXPECT_GE(r["ns_per_item"].get<double>(), pick_ns) << r["method"];
     }
+  // Ties: every row named is another one meeting the tolerance.
+  ASSERT_TRUE(pick["tied_with"].is_array());
+  for (const auto& name : pick["tied_with"]) {
+    EXPECT_NE(name, pick["method"]);
+    for (const auto& r : rows)
+      if (r["method"] == name) {
+        EXPECT_LE(r["dE00_max"].get<double>(), 1e-3) << name;
+      }
+  }
   EXPECT_EQ(j["figures"].size(), 9u);
-  for (const auto& f : j["figures"]) EXPECT_LE(f["exact_dE00_max"].get<double>(), 1e-3) << f["figure"];
+  for (const auto& f : j["figures"]) {
+    EXPECT_LE(f["exact_dE00_max"].get<double>(), 1e-3) << f["figure"];
+    const auto& round = f["exact_over_rgb_per_round"];
+    EXPECT_LE(round["min"].get<double>(), round["max"].get<double>()) << f["figure"];
+    EXPECT_GT(round["min"].get<double>(), 0.0) << f["figure"];
+  }
   EXPECT_TRUE(std::filesystem::exists(path("report/index.html")));
   EXPECT_NE(out.find("fastest meeting max ΔE00"), std::string::npos);
 }

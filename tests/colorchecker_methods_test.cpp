@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "analysis/colorchecker_methods.hpp"
+#include "analysis/timing_spread.hpp"
 #include "spectral/integration/astm_e2022.hpp"
 #include "spectral/datasets.hpp"
 #include "spectral/tristimulus.hpp"
@@ -158,6 +159,35 @@ TEST(ColorCheckerMethods, HeroRowsAreDeterministic) {
   MethodSettings other_seed = untimed();
   other_seed.hero_seed = 1;
   EXPECT_NE(evaluate_methods(light, colorchecker(), hero, other_seed)[0].delta_E00_max, first[0].delta_E00_max);
+}
+
+// A pick is tied with another row meeting the tolerance when their medians are closer than
+// the larger spread (min–max of the runs) of the two.
+TEST(ColorCheckerMethods, TiedWithinToleranceUsesTheSpreadOfTheRuns) {
+  const auto row = [](const char* name, double median, double min, double max, double dE) {
+    MethodRow r;
+    r.name = name;
+    r.ns_per_spectrum = median;
+    r.ns_min = min;
+    r.ns_max = max;
+    r.delta_E00_max = dE;
+    return r;
+  };
+  const std::vector<MethodRow> rows{row("exact", 100, 95, 130, 0.0), row("rgb", 90, 88, 92, 0.001),
+                                    row("far", 200, 199, 201, 0.0), row("inaccurate", 101, 100, 102, 5.0)};
+  const MethodRow best = *fastest_within_tolerance(rows, 0.01);
+  EXPECT_EQ(best.name, "rgb");
+  const auto ties = tied_within_tolerance(rows, best, 0.01);
+  ASSERT_EQ(ties.size(), 1u);  // exact: |100 − 90| <= its spread 35; far: 110 > 4; inaccurate fails the tolerance
+  EXPECT_EQ(ties[0].name, "exact");
+  EXPECT_TRUE(tied_within_tolerance(rows, row("far", 200, 199, 201, 0.0), 0.0).empty());  // exact 100: 100 > 35
+  EXPECT_TRUE(tied(TimingSpread{1.0, 0.9, 1.1}, TimingSpread{1.15, 1.1, 1.2}));
+  EXPECT_FALSE(tied(TimingSpread{1.0, 0.99, 1.01}, TimingSpread{1.15, 1.14, 1.16}));
+  const TimingSpread s = timing_spread({3.0, 1.0, 2.0, 10.0});
+  EXPECT_EQ(s.min, 1.0);
+  EXPECT_EQ(s.max, 10.0);
+  EXPECT_EQ(s.median, 2.5);  // numpy.percentile([1, 2, 3, 10], 50)
+  EXPECT_TRUE(std::isnan(timing_spread({}).median));
 }
 
 TEST(ColorCheckerMethods, FastestWithinToleranceOnSyntheticRows) {
