@@ -30,12 +30,13 @@ DisplaySettings display_settings(const DisplayOptions& o, int levels) {
   settings.levels = levels;
   settings.adaptation = parse_chromatic_adaptation(o.adaptation);
   settings.adopted_white = o.adopted_white;
-  if (o.adopted_white != "light") try {
-      (void)illuminant(o.adopted_white);
-    } catch (const InvalidArgument& e) {
-      throw InvalidArgument("--adopted-white: expected light (the scene's main light) or an illuminant name; " +
-                            std::string(e.what()));
-    }
+  if (o.adopted_white == "light") return settings;  // resolved per scene (adopted_white.hpp)
+  try {
+    (void)illuminant(o.adopted_white);  // a bad name fails before anything is rendered
+  } catch (const InvalidArgument& e) {
+    throw InvalidArgument("--adopted-white: expected light (the scene's main light) or an illuminant name; " +
+                          std::string(e.what()));
+  }
   return settings;
 }
 

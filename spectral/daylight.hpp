@@ -14,7 +14,7 @@ Eigen::Vector2d CCT_to_xy_CIE_D(double cct_kelvin);
 // S(λ) = S0 + M1 S1 + M2 S2 for the daylight of chromaticity xy (CIE 015:2018 eqs.
 // 4.10-4.11), on the 5 nm grid of the basis (300-830 nm, linear interpolation as the CIE
 // recommends). round_M (default) rounds M1 and M2 to three decimal places before forming
-// S(λ), as CIE 015:2018 §4.1.2 prescribes (the note to eq. (4.11)); false keeps them
+// S(λ), as CIE 015:2018 §4.1.2 prescribes; false keeps them
 // unrounded (colour-science's default), which moves the white of D4000 by ΔZ 0.014.
 // S(560 nm) = 100 since S1 and S2 vanish there.
 SpectralDistribution sd_CIE_illuminant_D_series(const Eigen::Vector2d& xy, bool round_M = true);
