@@ -3,6 +3,9 @@
 #include "analysis/timing_spread.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -10,7 +13,9 @@
 
 #include "analysis/colour_error.hpp"
 #include "analysis/error_statistics.hpp"
+#include "shading/models/metal_ior.hpp"
 #include "shading/render/renderer.hpp"
+#include "spectral/illuminants.hpp"
 #include "spectral/cmfs.hpp"
 #include "spectral/errors.hpp"
 #include "spectral/sample_colours.hpp"
@@ -200,6 +205,58 @@ FigurePathRow evaluate_figure_paths(const PaperFigure& figure, const SceneMethod
   for (std::size_t r = 0; r < rounds; ++r) ratios.push_back(exact_round_seconds[r] / rgb_round_seconds[r]);
   row.exact_over_rgb_per_round = timing_spread(std::move(ratios));
   return row;
+}
+
+Scene conductor_scene(std::size_t lights, int width, int height) {
+  static const std::array<const char*, 8> kSpectra = {"D65", "A", "F11", "LED-B1", "F2", "D50", "LED-V1", "FL3.1"};
+  if (lights == 0 || lights > kSpectra.size())
+    throw InvalidArgument("conductor_scene: 1 to 8 lights, got " + std::to_string(lights));
+  Scene scene;
+  scene.width = width;
+  scene.height = height;
+  scene.camera.view_width = 4.4;
+  scene.background = SpectralDistribution::constant(0.0, scene.wavelengths, "black");
+  for (std::size_t e = 0; e < lights; ++e) {
+    // The main light at the upper right front, the others spread around the viewer.
+    const double angle = std::numbers::pi / 4 + 2 * std::numbers::pi * static_cast<double>(e) / static_cast<double>(lights);
+    const Eigen::Vector3d direction(std::cos(angle), std::sin(angle), 1.2);
+    scene.lights.push_back({direction.normalized(), kSpectra[e], illuminant(kSpectra[e]), e == 0 ? 1.0 : 0.5});
+  }
+  Model model;
+  model.kind = ModelKind::MetalMicrofacet;
+  model.metal.d = 0.1;
+  const auto lobes = lobes_from_constraint(0.1, 0.1, 0.4, 0.5);  // eq. (14)
+  model.metal.lobes = {lobes.begin(), lobes.end()};
+  model.metal.fresnel = FresnelModel::ExactConductor;
+  model.metal.normalised = true;  // eq. (12)
+  for (const auto& [name, x] : {std::pair{"Au", -1.1}, std::pair{"Cu", 1.1}}) {
+    MultiSpectralDistributions nk = metal_ior(name);
+    Material material{std::string("metal ") + name, normal_incidence_reflectance(nk), std::move(nk)};
+    scene.objects.push_back({name, Sphere{{x, 0, 0}, 1.0}, model, std::move(material)});
+  }
+  return scene;
+}
+
+std::vector<ScalingRow> evaluate_scaling(const SceneMethodSettings& settings, int width, int height) {
+  const auto paths = [&](const Scene& scene, std::vector<ScalingRow>& rows) {
+    Scene five_nm = scene;
+    five_nm.wavelengths.interval_nm = 5.0;
+    const std::vector<Timed> t = timed_interleaved(
+        {[&](const Scene& sc) { return render(sc, options(RGBPath{RGBLights::Actual}, settings)); },
+         [&](const Scene& sc) { return render(sc, options(ExactPath{settings.exact_tolerance}, settings)); },
+         [&](const Scene&) { return render(five_nm, options(SpectralPath{}, settings)); }},
+        scene, settings.timing_runs);
+    const std::array<const char*, 3> names = {"rgb (actual lights)", "exact", "spectral 5 nm"};
+    for (std::size_t i = 0; i < names.size(); ++i)
+      rows.push_back({names[i], scene.lights.size(), scene.width, scene.height, t[i].ns_per_pixel});
+  };
+  std::vector<ScalingRow> rows;
+  for (const std::size_t lights : {1, 2, 4, 8}) paths(conductor_scene(lights, width, height), rows);
+  for (const double scale : {0.25, 0.5, 1.0, 2.0})
+    paths(conductor_scene(2, std::max(8, static_cast<int>(std::lround(width * scale))),
+                          std::max(8, static_cast<int>(std::lround(height * scale)))),
+          rows);
+  return rows;
 }
 
 }  // namespace specshade

@@ -49,4 +49,22 @@ struct FigurePathRow {
 };
 FigurePathRow evaluate_figure_paths(const PaperFigure& figure, const SceneMethodSettings& settings = {});
 
+// How the cost of a path grows with work. The scene: gold and copper spheres, eq. (12) with
+// eq. (14) lobes (d = 0.1, m = 0.1 and 0.4) and the exact conductor Fresnel term, under
+// `lights` directional lights of different spectra (D65, A, F11, LED-B1, F2, D50, LED-V1,
+// FL3.1 in turn; the main light of weight 1, the others 0.5, around the viewer), at
+// width × height. Throws InvalidArgument for 0 or more than 8 lights.
+Scene conductor_scene(std::size_t lights, int width, int height);
+
+struct ScalingRow {
+  std::string path;  // "rgb (actual lights)", "exact", "spectral 5 nm"
+  std::size_t lights = 0;
+  int width = 0, height = 0;
+  TimingSpread ns_per_pixel;  // over settings.timing_runs rounds, the three paths interleaved
+};
+
+// The three paths on conductor_scene with 1, 2, 4 and 8 lights at width × height, then with 2
+// lights at a quarter, half, the same and twice the width and height.
+std::vector<ScalingRow> evaluate_scaling(const SceneMethodSettings& settings, int width, int height);
+
 }  // namespace specshade

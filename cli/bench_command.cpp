@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -214,8 +215,10 @@ Command add_bench_command(CLI::App& app) {
   sub->add_option("--tolerance", o->tolerances, "ΔE00 tolerances (on the max) to pick the fastest method for")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  sub->add_option("--sections", o->sections, "Which to run: batch, colorchecker, figures, scenes")
-      ->check(CLI::IsMember({"batch", "colorchecker", "figures", "scenes"}))
+  sub->add_option("--sections", o->sections,
+                  "Which to run: batch, colorchecker, figures, scenes, and scaling (how each path's cost grows with "
+                  "lights and image size; not run by default)")
+      ->check(CLI::IsMember({"batch", "colorchecker", "figures", "scenes", "scaling"}))
       ->delimiter(',')
       ->capture_default_str();
   auto* width = sub->add_option("--width", o->width, "Scene renders: width in pixels (0: the scene's)")
@@ -353,6 +356,45 @@ Command add_bench_command(CLI::App& app) {
               }
               report.add_heading("Paper figures: exact path against the RGB shortcut");
               report.add_table({"figure", "pixels", "RGB ns/px", "exact ns/px", "1 nm ns/px", "exact ÷ RGB", "exact max ΔE00"}, cells);
+            }
+            if (has("scaling")) {
+              const int w = o->width > 0 ? o->width : 256, h = o->height > 0 ? o->height : 160;
+              err << "specshade bench: scaling with lights and image size (at " << elapsed() << ")\n";
+              const std::vector<ScalingRow> rows = evaluate_scaling(settings, w, h);
+              out << "\n## Scaling: Au + Cu spheres, eq. (12), conductor Fresnel (median and min-max of "
+                  << settings.timing_runs << " interleaved rounds)\n";
+              out << fmt::format("{:<22} {:>7} {:>11} {:>12} {:>21}\n", "path", "lights", "size", "ns/px", "min-max");
+              std::map<std::string, SvgSeries> by_lights, by_size;
+              for (std::size_t i = 0; i < rows.size(); ++i) {
+                const ScalingRow& r = rows[i];
+                out << fmt::format("{:<22} {:>7} {:>5} x {:<4} {:>12.4g} {:>10.4g}-{:<10.4g}\n", r.path, r.lights, r.width,
+                                   r.height, r.ns_per_pixel.median, r.ns_per_pixel.min, r.ns_per_pixel.max);
+                j["scaling"].push_back({{"path", r.path}, {"lights", r.lights}, {"width", r.width}, {"height", r.height},
+                                        {"ns_per_pixel", r.ns_per_pixel.median}, {"ns_per_pixel_min", r.ns_per_pixel.min},
+                                        {"ns_per_pixel_max", r.ns_per_pixel.max}});
+                const bool size_row = i >= 12;  // rows 0-11: 1, 2, 4, 8 lights x 3 paths; then the sizes
+                SvgSeries& series = (size_row ? by_size : by_lights)[r.path];
+                series.name = r.path;
+                series.x.push_back(size_row ? static_cast<double>(r.width) * r.height : static_cast<double>(r.lights));
+                series.y.push_back(r.ns_per_pixel.median);
+              }
+              const auto plot = [&](std::map<std::string, SvgSeries>& by, const std::string& title, const std::string& x_label,
+                                    bool log_x) {
+                std::vector<SvgSeries> series;
+                for (auto& [name, s] : by) series.push_back(std::move(s));
+                SvgAxes axes;
+                axes.title = title;
+                axes.x_label = x_label;
+                axes.y_label = "ns per pixel (log)";
+                axes.log_x = log_x;
+                axes.log_y = true;
+                report.add_svg(svg_line_plot(series, axes));
+              };
+              report.add_heading("Scaling: how each path's cost grows with the work");
+              report.add_paragraph(fmt::format("Gold and copper spheres, eq. (12), conductor Fresnel, lights of different "
+                                               "spectra; {} × {} px for the lights, 2 lights for the sizes.", w, h));
+              plot(by_lights, "ns per pixel against the number of lights", "lights", false);
+              plot(by_size, "ns per pixel against the image size (2 lights)", "pixels (log)", true);
             }
             if (!o->json.empty()) {
               write_file_atomically(o->json, j.dump(2) + "\n");

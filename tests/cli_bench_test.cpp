@@ -4,10 +4,13 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "analysis/scene_methods.hpp"
 #include "cli/run.hpp"
+#include "spectral/errors.hpp"
 #include "image/exr_io.hpp"
 #include "temporary_directory.hpp"
 
@@ -50,6 +53,30 @@ TEST_F(CliBench, QuickRunReportsProgress) {
   ASSERT_EQ(run_bench_cli({"bench", "--help"}, &out, &err), 0);
   for (const char* shown : {"--repeats", "=5", "--figure-tile", "=160", "--quick"})
     EXPECT_NE(out.find(shown), std::string::npos) << shown << "\n" << out;
+}
+
+// --sections scaling: the three paths on the conductor scene with 1, 2, 4, 8 lights, then at
+// four sizes; two plots in the report.
+TEST_F(CliBench, ScalingWithLightsAndImageSize) {
+  std::string out, err;
+  ASSERT_EQ(run_bench_cli({"bench", "--sections", "scaling", "--width", "32", "--height", "20", "--repeats", "1", "--json",
+                           path("scaling.json"), "--report", path("scaling_report")},
+                          &out, &err),
+            0)
+      << err;
+  std::ifstream in(path("scaling.json"));
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["scaling"].size(), 24u);
+  const std::vector<std::size_t> lights{1, 1, 1, 2, 2, 2, 4, 4, 4, 8, 8, 8};
+  for (std::size_t i = 0; i < 12; ++i) EXPECT_EQ(j["scaling"][i]["lights"].get<std::size_t>(), lights[i]) << i;
+  EXPECT_EQ(j["scaling"][12]["width"].get<int>(), 8);   // a quarter of 32
+  EXPECT_EQ(j["scaling"][21]["width"].get<int>(), 64);  // twice
+  for (const auto& r : j["scaling"]) EXPECT_GT(r["ns_per_pixel"].get<double>(), 0.0) << r;
+  std::ifstream report(path("scaling_report/index.html"));
+  const std::string html((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
+  EXPECT_NE(html.find("against the number of lights"), std::string::npos);
+  EXPECT_NE(html.find("against the image size"), std::string::npos);
+  EXPECT_THROW(conductor_scene(9, 8, 8), InvalidArgument);
 }
 
 TEST_F(CliBench, ScenesAndFiguresTablesWithPicks) {
