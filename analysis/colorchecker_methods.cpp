@@ -214,14 +214,6 @@ class LinearBasisMethod final : public PreparedMethod {
   Eigen::MatrixXd products_;  // m² x patches: R_p = Bᵀ diag(r_p) B
 };
 
-double median(std::vector<double> values) {
-  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
-  const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), mid, values.end());
-  if (values.size() % 2 == 1) return *mid;
-  return 0.5 * (*mid + *std::max_element(values.begin(), mid));
-}
-
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // Per-spectrum time of prepared.compute over runs of `repeats` passes lasting >= min_run_seconds.
@@ -362,7 +354,7 @@ std::vector<MethodRow> evaluate_methods(const SpectralDistribution& light, const
     row.ns_per_spectrum = time.median;
     row.ns_min = time.min;
     row.ns_max = time.max;
-    row.setup_ns = median(setup_ns);
+    row.setup_ns = timing_spread(std::move(setup_ns)).median;
     row.delta_E00_mean = stats.mean;
     row.delta_E00_p95 = stats.p95;
     row.delta_E00_max = stats.max;

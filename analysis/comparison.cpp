@@ -16,11 +16,12 @@ ErrorMeasure measure(const Scene& scene, const Render& a, const Eigen::Vector3d&
   m.test_white_XYZ = white_b;
   m.delta_E00 = delta_E00_image(a.cie_rgb, white_a, b.cie_rgb, white_b).delta_E;
   m.statistics = error_statistics(m.delta_E00, a.coverage);
-  std::vector<std::uint8_t> in_front(a.front_object.size());
-  for (std::size_t object = 0; object < scene.objects.size(); ++object) {
-    for (std::size_t i = 0; i < in_front.size(); ++i) in_front[i] = a.front_object[i] == static_cast<std::int32_t>(object);
-    m.per_object.push_back(error_statistics(m.delta_E00, in_front));
-  }
+  // One pass over the pixels, each value to the object in front.
+  std::vector<std::vector<double>> by_object(scene.objects.size());
+  for (std::size_t i = 0; i < m.delta_E00.size(); ++i)
+    if (const std::int32_t object = a.front_object[i]; object >= 0)
+      by_object[static_cast<std::size_t>(object)].push_back(m.delta_E00[i]);
+  for (const std::vector<double>& values : by_object) m.per_object.push_back(error_statistics(values));
   return m;
 }
 

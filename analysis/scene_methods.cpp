@@ -41,11 +41,6 @@ struct SceneMethod {
   }
 };
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return percentile_linear(v, 50.0);
-}
-
 // Timings of several methods on one scene, measured interleaved: round r renders every
 // method once, in turn (A B C … A B C …), so that a change in the machine's load over the
 // rounds reaches every method alike instead of whichever ran at that moment. Per method: the
@@ -72,7 +67,7 @@ std::vector<Timed> timed_interleaved(const std::vector<std::function<Render(cons
   for (std::size_t m = 0; m < runs.size(); ++m) {
     std::vector<double> ns;
     for (const double t : totals[m]) ns.push_back(t * ns_per_second_pixel);
-    out.push_back({std::move(*last[m]), timing_spread(std::move(ns)), median(setups[m]) * 1e9, totals[m]});
+    out.push_back({std::move(*last[m]), timing_spread(std::move(ns)), timing_spread(setups[m]).median * 1e9, totals[m]});
   }
   return out;
 }
@@ -237,7 +232,7 @@ Scene conductor_scene(std::size_t lights, int width, int height) {
   return scene;
 }
 
-std::vector<ScalingRow> evaluate_scaling(const SceneMethodSettings& settings, int width, int height) {
+Scaling evaluate_scaling(const SceneMethodSettings& settings, int width, int height) {
   const auto paths = [&](const Scene& scene, std::vector<ScalingRow>& rows) {
     Scene five_nm = scene;
     five_nm.wavelengths.interval_nm = 5.0;
@@ -250,13 +245,13 @@ std::vector<ScalingRow> evaluate_scaling(const SceneMethodSettings& settings, in
     for (std::size_t i = 0; i < names.size(); ++i)
       rows.push_back({names[i], scene.lights.size(), scene.width, scene.height, t[i].ns_per_pixel});
   };
-  std::vector<ScalingRow> rows;
-  for (const std::size_t lights : {1, 2, 4, 8}) paths(conductor_scene(lights, width, height), rows);
+  Scaling scaling;
+  for (const std::size_t lights : {1, 2, 4, 8}) paths(conductor_scene(lights, width, height), scaling.light_rows);
   for (const double scale : {0.25, 0.5, 1.0, 2.0})
     paths(conductor_scene(2, std::max(8, static_cast<int>(std::lround(width * scale))),
                           std::max(8, static_cast<int>(std::lround(height * scale)))),
-          rows);
-  return rows;
+          scaling.size_rows);
+  return scaling;
 }
 
 }  // namespace specshade

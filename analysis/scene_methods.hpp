@@ -63,8 +63,13 @@ struct ScalingRow {
   TimingSpread ns_per_pixel;  // over settings.timing_runs rounds, the three paths interleaved
 };
 
-// The three paths on conductor_scene with 1, 2, 4 and 8 lights at width × height, then with 2
-// lights at a quarter, half, the same and twice the width and height.
-std::vector<ScalingRow> evaluate_scaling(const SceneMethodSettings& settings, int width, int height);
+// The three paths on conductor_scene: with 1, 2, 4 and 8 lights at width × height
+// (light_rows), and with 2 lights at a quarter, half, the same and twice the width and height
+// (size_rows).
+struct Scaling {
+  std::vector<ScalingRow> light_rows;
+  std::vector<ScalingRow> size_rows;
+};
+Scaling evaluate_scaling(const SceneMethodSettings& settings, int width, int height);
 
 }  // namespace specshade

@@ -360,24 +360,27 @@ Command add_bench_command(CLI::App& app) {
             if (has("scaling")) {
               const int w = o->width > 0 ? o->width : 256, h = o->height > 0 ? o->height : 160;
               err << "specshade bench: scaling with lights and image size (at " << elapsed() << ")\n";
-              const std::vector<ScalingRow> rows = evaluate_scaling(settings, w, h);
+              const Scaling scaling = evaluate_scaling(settings, w, h);
               out << "\n## Scaling: Au + Cu spheres, eq. (12), conductor Fresnel (median and min-max of "
                   << settings.timing_runs << " interleaved rounds)\n";
               out << fmt::format("{:<22} {:>7} {:>11} {:>12} {:>21}\n", "path", "lights", "size", "ns/px", "min-max");
               std::map<std::string, SvgSeries> by_lights, by_size;
-              for (std::size_t i = 0; i < rows.size(); ++i) {
-                const ScalingRow& r = rows[i];
-                out << fmt::format("{:<22} {:>7} {:>5} x {:<4} {:>12.4g} {:>10.4g}-{:<10.4g}\n", r.path, r.lights, r.width,
-                                   r.height, r.ns_per_pixel.median, r.ns_per_pixel.min, r.ns_per_pixel.max);
-                j["scaling"].push_back({{"path", r.path}, {"lights", r.lights}, {"width", r.width}, {"height", r.height},
-                                        {"ns_per_pixel", r.ns_per_pixel.median}, {"ns_per_pixel_min", r.ns_per_pixel.min},
-                                        {"ns_per_pixel_max", r.ns_per_pixel.max}});
-                const bool size_row = i >= 12;  // rows 0-11: 1, 2, 4, 8 lights x 3 paths; then the sizes
-                SvgSeries& series = (size_row ? by_size : by_lights)[r.path];
-                series.name = r.path;
-                series.x.push_back(size_row ? static_cast<double>(r.width) * r.height : static_cast<double>(r.lights));
-                series.y.push_back(r.ns_per_pixel.median);
-              }
+              const auto add_rows = [&](const std::vector<ScalingRow>& rows, std::map<std::string, SvgSeries>& by,
+                                        bool x_is_pixels) {
+                for (const ScalingRow& r : rows) {
+                  out << fmt::format("{:<22} {:>7} {:>5} x {:<4} {:>12.4g} {:>10.4g}-{:<10.4g}\n", r.path, r.lights,
+                                     r.width, r.height, r.ns_per_pixel.median, r.ns_per_pixel.min, r.ns_per_pixel.max);
+                  j["scaling"].push_back({{"path", r.path}, {"lights", r.lights}, {"width", r.width}, {"height", r.height},
+                                          {"ns_per_pixel", r.ns_per_pixel.median}, {"ns_per_pixel_min", r.ns_per_pixel.min},
+                                          {"ns_per_pixel_max", r.ns_per_pixel.max}});
+                  SvgSeries& series = by[r.path];
+                  series.name = r.path;
+                  series.x.push_back(x_is_pixels ? static_cast<double>(r.width) * r.height : static_cast<double>(r.lights));
+                  series.y.push_back(r.ns_per_pixel.median);
+                }
+              };
+              add_rows(scaling.light_rows, by_lights, false);
+              add_rows(scaling.size_rows, by_size, true);
               const auto plot = [&](std::map<std::string, SvgSeries>& by, const std::string& title, const std::string& x_label,
                                     bool log_x) {
                 std::vector<SvgSeries> series;

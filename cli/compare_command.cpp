@@ -113,9 +113,8 @@ ReportImage delta_E_map(const ErrorMeasure& m, const Scene& scene, const std::ve
 }
 
 void write_report(const std::string& directory, const std::string& scene_path, const Scene& scene,
-                  const SceneComparison& c, const CompareOptions& o) {
+                  const SceneComparison& c, const CompareOptions& o, const DisplaySettings& display) {
   HtmlReport report("specshade compare: " + std::filesystem::path(scene_path).filename().string());
-  const DisplaySettings display = display_settings(o.display, scene.levels);
   report.add_paragraph(
       "The scene rendered on the spectral path (S(λ) per pixel, every light with its own spectrum) and on the "
       "paper's RGB shortcut with " + to_string(c.assumption) +
@@ -251,13 +250,13 @@ Command add_compare_command(CLI::App& app) {
             check_output_directory("--report", o->report);
             if (!o->exr.empty()) check_output_directory("--exr", o->exr);
             if (!o->json.empty()) check_output_file("--json", o->json);
-            (void)display_settings(o->display, scene.levels);  // a bad --adopted-white fails before rendering
+            const DisplaySettings display = display_settings(o->display, scene.levels);  // fails before rendering
             const SceneComparison c = compare_scene(scene, parse_rgb_lights(o->lights));
             std::error_code ec;
             std::filesystem::create_directories(o->report, ec);
             if (!std::filesystem::is_directory(o->report))
               throw Error(o->report + ": cannot create the report directory: " + ec.message());
-            write_report(o->report, o->scene, scene, c, *o);
+            write_report(o->report, o->scene, scene, c, *o, display);
             std::vector<std::string> exrs;
             if (!o->exr.empty()) {
               std::filesystem::create_directories(o->exr, ec);
