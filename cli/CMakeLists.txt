@@ -18,9 +18,10 @@ target_link_libraries(specshade_cli PUBLIC specshade::report CLI11::CLI11 PRIVAT
 # about equal size; a new file not named here compiles on its own. Names in the files'
 # anonymous namespaces must differ across a group.
 set_target_properties(specshade_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
-set_source_files_properties(bench_command.cpp colour_command.cpp datasets_command.cpp display_options.cpp output_paths.cpp
+set_source_files_properties(bench_command.cpp colour_command.cpp colour_options.cpp csv_output.cpp datasets_command.cpp delta_e_command.cpp
+                            display_options.cpp light_command.cpp output_paths.cpp
                             run.cpp spectral_inputs.cpp PROPERTIES UNITY_GROUP commands_1)
-set_source_files_properties(atlas_command.cpp compare_command.cpp figures_command.cpp render_command.cpp
+set_source_files_properties(atlas_command.cpp compare_command.cpp figures_command.cpp plot_command.cpp render_command.cpp
                             PROPERTIES UNITY_GROUP commands_2)
 
 # The version is the project's (CMakeLists.txt), written nowhere else. (On the target, not on

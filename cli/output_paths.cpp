@@ -1,5 +1,7 @@
 #include "cli/output_paths.hpp"
 
+#include "image/atomic_write.hpp"
+
 #include <unistd.h>
 
 #include <cerrno>
@@ -27,6 +29,7 @@ void check_writable(const std::string& option, const std::string& path, const fs
 }  // namespace
 
 void check_output_file(const std::string& option, const std::string& path) {
+  if (is_standard_output(path)) return;
   const fs::path target(path);
   if (path.empty() || target.filename().empty()) fail(option, path, "the path names no file");
   const fs::path directory = target.has_parent_path() ? target.parent_path() : fs::path(".");
@@ -48,6 +51,11 @@ void check_output_directory(const std::string& option, const std::string& path) 
   if (!fs::is_directory(existing, ec))
     fail(option, path, "'" + existing.string() + "' is not a directory, so the output directory cannot be created");
   check_writable(option, path, existing);
+}
+
+void write_text_output(const std::string& path, const std::string& text, std::ostream& out) {
+  if (path.empty() || is_standard_output(path)) out << text;
+  else write_file_atomically(path, text);
 }
 
 }  // namespace specshade::cli

@@ -101,6 +101,14 @@ TABLES = [
      "CIE test colour samples TCS01-TCS14 for the colour rendering index",
      "CIE 013.3-1995 Tables 1 and 2, CIE dataset DOI 10.25039/CIE.DS.wuiuu9cz; via colour-science DATA_TCS",
      CIE + "; " + CS, "sprague", "constant"),
+    ("cie224_2017_ces_5nm.csv", "reflectances/cie224_2017_ces_5nm.csv", "reflectance",
+     "CIE 224:2017 colour evaluation samples CES01-CES99 (also ANSI/IES TM-30-20), spectral radiance factors, 5 nm",
+     "CIE 224:2017 CIE 2017 Colour Fidelity Index for accurate scientific use; ANSI/IES TM-30-20; via colour-science colour/quality/datasets/tcs_cfi2017_5_nm.csv.gz (columns CES01-CES99 in file order = colour-science TCS0-TCS98)",
+     CS + "; data originally published by the CIE and the IES", "sprague", "constant"),
+    ("cie224_2017_ces_1nm.csv", "reflectances/cie224_2017_ces_1nm.csv", "reflectance",
+     "CIE 224:2017 colour evaluation samples CES01-CES99 (also ANSI/IES TM-30-20), spectral radiance factors, 1 nm (the computation grid of CIE 224)",
+     "CIE 224:2017 CIE 2017 Colour Fidelity Index for accurate scientific use; ANSI/IES TM-30-20; via colour-science colour/quality/datasets/tcs_cfi2017_1_nm.csv.gz (columns CES01-CES99 in file order = colour-science TCS0-TCS98)",
+     CS + "; data originally published by the CIE and the IES", "linear", "constant"),
 ]
 
 METALS = [

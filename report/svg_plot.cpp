@@ -111,6 +111,11 @@ Axis make_axis(const std::vector<double>& data, const std::optional<SvgRange>& r
   return axis;
 }
 
+void check_aspect(const SvgAxes& axes) {
+  if (axes.equal_aspect && (axes.log_x || axes.log_y))
+    throw InvalidArgument("SVG plot: equal aspect needs linear axes");
+}
+
 void check_size(int width, int height) {
   if (width < 160 || width > 4096 || height < 160 || height > 4096)
     throw InvalidArgument("SVG plot: width and height must be 160..4096, not " + std::to_string(width) + " x " +
@@ -152,12 +157,24 @@ int legend_width(const std::vector<LegendEntry>& entries) {
 class Chart {
  public:
   // legend_width > 0 widens the image by that much on the right, for a legend beside the plot.
-  Chart(int width, int height, const std::string& title, Axis x, Axis y, int legend_width = 0)
+  // equal_aspect shrinks the plot area (and the image) in one direction so that a unit is as
+  // long on both axes.
+  Chart(int width, int height, const std::string& title, Axis x, Axis y, int legend_width = 0,
+        bool equal_aspect = false)
       : width_(width + legend_width), height_(height), x_(std::move(x)), y_(std::move(y)) {
     top_ = title.empty() ? 16 : 40;
     right_ += legend_width;
     plot_w_ = width_ - left_ - right_;
     plot_h_ = height_ - top_ - bottom_;
+    if (equal_aspect) {
+      const double px_per_unit = std::min(plot_w_ / (x_.hi - x_.lo), plot_h_ / (y_.hi - y_.lo));
+      const int w = std::max(1, static_cast<int>(std::lround(px_per_unit * (x_.hi - x_.lo))));
+      const int h = std::max(1, static_cast<int>(std::lround(px_per_unit * (y_.hi - y_.lo))));
+      width_ -= plot_w_ - w;
+      height_ -= plot_h_ - h;
+      plot_w_ = w;
+      plot_h_ = h;
+    }
     out_ += "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " + std::to_string(width_) + " " +
             std::to_string(height_) + "\" width=\"" + std::to_string(width_) + "\" height=\"" +
             std::to_string(height_) + "\" font-family=\"sans-serif\" font-size=\"12\">\n";
@@ -345,6 +362,7 @@ std::string svg_histogram(std::span<const double> values, int bins, double max_v
 
 std::string svg_line_plot(const std::vector<SvgSeries>& series, const SvgAxes& axes) {
   check_size(axes.width, axes.height);
+  check_aspect(axes);
   std::vector<double> xs;
   std::vector<double> ys;
   for (const SvgSeries& s : series) {
@@ -363,12 +381,15 @@ std::string svg_line_plot(const std::vector<SvgSeries>& series, const SvgAxes& a
   std::vector<LegendEntry> legend;
   for (std::size_t k = 0; k < series.size(); ++k)
     legend.push_back({series[k].name, series[k].colour.empty() ? kTab10[k % kTab10.size()] : series[k].colour,
-                      series_dash(k), series_width(k, series.size())});
+                      axes.series_dashes.empty() ? series_dash(k) : axes.series_dashes[k % axes.series_dashes.size()],
+                      axes.series_dashes.empty() ? series_width(k, series.size())
+                      : axes.series_width > 0.0  ? axes.series_width
+                                                 : 1.6});
   std::vector<LegendEntry> named = legend;
   std::erase_if(named, [](const LegendEntry& entry) { return entry.name.empty(); });
   if (!axes.legend) named.clear();
   Chart chart(axes.width, axes.height, axes.title, make_axis(xs, axes.x_range, axes.log_x, "x"),
-              make_axis(ys, axes.y_range, axes.log_y, "y"), legend_width(named));
+              make_axis(ys, axes.y_range, axes.log_y, "y"), legend_width(named), axes.equal_aspect);
   chart.axes(axes.x_label, axes.y_label);
   chart.begin_data();
   for (std::size_t k = 0; k < series.size(); ++k) {
@@ -393,23 +414,29 @@ std::string svg_line_plot(const std::vector<SvgSeries>& series, const SvgAxes& a
   return chart.finish();
 }
 
+struct LabelBox {
+  double x0, y0, x1, y1;
+  double overlap(const LabelBox& o) const {
+    const double w = std::min(x1, o.x1) - std::max(x0, o.x0), h = std::min(y1, o.y1) - std::max(y0, o.y0);
+    return w > 0 && h > 0 ? w * h : 0.0;
+  }
+};
+
 // Point labels placed so that they do not overlap each other, the points or the plot's edge:
 // each label takes the first of eight positions around its point (right, left, above, below
 // and the diagonals) whose box (11 px text: 6.6 px a character, 13 px high) is free, then the
 // same farther out (12 and 24 px, with a leader line to the point), else the position
 // overlapping least. Greedy, in the order of the points.
-std::string place_labels(const std::vector<const SvgPoint*>& points, const Chart& chart) {
-  struct Box {
-    double x0, y0, x1, y1;
-    double overlap(const Box& o) const {
-      const double w = std::min(x1, o.x1) - std::max(x0, o.x0), h = std::min(y1, o.y1) - std::max(y0, o.y0);
-      return w > 0 && h > 0 ? w * h : 0.0;
-    }
-  };
-  std::vector<Box> taken;
-  for (const SvgPoint* p : points)
-    taken.push_back({clamp_px(chart.px(p->x)) - 5, clamp_px(chart.py(p->y)) - 5, clamp_px(chart.px(p->x)) + 5,
-                     clamp_px(chart.py(p->y)) + 5});
+// `obstacles` (plot pixels) are further places to keep labels off, e.g. lines under them.
+// radii: of each point's dot.
+std::string place_labels(const std::vector<const SvgPoint*>& points, const std::vector<double>& radii,
+                         const Chart& chart, const std::vector<LabelBox>& obstacles = {}) {
+  using Box = LabelBox;
+  std::vector<Box> taken = obstacles;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const double x = clamp_px(chart.px(points[i]->x)), y = clamp_px(chart.py(points[i]->y)), r = radii[i] + 1.0;
+    taken.push_back({x - r, y - r, x + r, y + r});
+  }
   const double W = chart.plot_width(), H = chart.plot_height();
   std::string out;
   for (const SvgPoint* p : points) {
@@ -448,8 +475,25 @@ std::string place_labels(const std::vector<const SvgPoint*>& points, const Chart
   return out;
 }
 
+// Dots (each with a <title> of its label; radii: theirs) and their labels.
+std::string draw_points(const std::vector<const SvgPoint*>& drawn, const std::vector<double>& radii,
+                        const Chart& chart, const std::vector<LabelBox>& obstacles = {}) {
+  std::string dots = "<g class=\"points\">\n";
+  for (std::size_t i = 0; i < drawn.size(); ++i) {
+    const SvgPoint* p = drawn[i];
+    const double x = clamp_px(chart.px(p->x));
+    const double y = clamp_px(chart.py(p->y));
+    const std::string colour = p->colour.empty() ? kTab10[0] : p->colour;
+    dots += "<circle cx=\"" + number(x) + "\" cy=\"" + number(y) + "\" r=\"" + number(radii[i]) + "\" fill=\"" +
+            xml_escape(colour) + "\" stroke=\"#ffffff\" stroke-width=\"0.8\"" +
+            (p->label.empty() ? "/>\n" : "><title>" + xml_escape(p->label) + "</title></circle>\n");
+  }
+  return dots + place_labels(drawn, radii, chart, obstacles) + "</g>\n";
+}
+
 std::string svg_scatter_plot(const std::vector<SvgPoint>& points, const SvgAxes& axes, bool pareto_front) {
   check_size(axes.width, axes.height);
+  check_aspect(axes);
   std::vector<double> xs;
   std::vector<double> ys;
   std::vector<const SvgPoint*> drawn;
@@ -462,7 +506,7 @@ std::string svg_scatter_plot(const std::vector<SvgPoint>& points, const SvgAxes&
     drawn.push_back(&p);
   }
   Chart chart(axes.width, axes.height, axes.title, make_axis(xs, axes.x_range, axes.log_x, "x"),
-              make_axis(ys, axes.y_range, axes.log_y, "y"));
+              make_axis(ys, axes.y_range, axes.log_y, "y"), 0, axes.equal_aspect);
   chart.axes(axes.x_label, axes.y_label);
   chart.begin_data();
   if (pareto_front && !drawn.empty()) {
@@ -478,18 +522,126 @@ std::string svg_scatter_plot(const std::vector<SvgPoint>& points, const SvgAxes&
       }
     chart.raw("<g class=\"pareto-front\">\n" + polyline(front, "#888888", " stroke-dasharray=\"5 4\"") + "</g>\n");
   }
-  std::string dots = "<g class=\"points\">\n";
-  for (const SvgPoint* p : drawn) {
-    const double x = clamp_px(chart.px(p->x));
-    const double y = clamp_px(chart.py(p->y));
-    const std::string colour = p->colour.empty() ? kTab10[0] : p->colour;
-    dots += "<circle cx=\"" + number(x) + "\" cy=\"" + number(y) + "\" r=\"4\" fill=\"" + xml_escape(colour) +
-            "\" stroke=\"#ffffff\" stroke-width=\"0.8\"/>\n";
-  }
-  dots += place_labels(drawn, chart);
-  chart.raw(dots + "</g>\n");
+  chart.raw(draw_points(drawn, std::vector<double>(drawn.size(), 4.0), chart));
   chart.end_data();
   return chart.finish();
+}
+
+std::string svg_diagram(const std::vector<SvgOutline>& outlines, const std::vector<SvgPoint>& points,
+                        const std::vector<SvgPoint>& marks, const SvgAxes& axes) {
+  check_size(axes.width, axes.height);
+  check_aspect(axes);
+  std::vector<double> xs;
+  std::vector<double> ys;
+  for (const SvgOutline& o : outlines) {
+    if (o.x.size() != o.y.size())
+      throw InvalidArgument("svg_diagram: outline '" + o.name + "' has " + std::to_string(o.x.size()) +
+                            " x values and " + std::to_string(o.y.size()) + " y values");
+    for (std::size_t i = 0; i < o.x.size(); ++i)
+      if (std::isfinite(o.x[i]) && std::isfinite(o.y[i]) && (!axes.log_x || o.x[i] > 0.0) &&
+          (!axes.log_y || o.y[i] > 0.0)) {
+        xs.push_back(o.x[i]);
+        ys.push_back(o.y[i]);
+      }
+  }
+  std::vector<const SvgPoint*> drawn;
+  std::vector<double> radii;
+  for (const auto* list : {&points, &marks})
+    for (const SvgPoint& p : *list) {
+      if (!(std::isfinite(p.x) && (!axes.log_x || p.x > 0.0) && std::isfinite(p.y) && (!axes.log_y || p.y > 0.0)))
+        continue;
+      xs.push_back(p.x);
+      ys.push_back(p.y);
+      drawn.push_back(&p);
+      radii.push_back(list == &points ? 4.0 : 2.5);
+    }
+  std::vector<LegendEntry> legend;
+  if (axes.legend)
+    for (const SvgOutline& o : outlines)
+      if (!o.name.empty()) legend.push_back({o.name, o.stroke, o.dash, o.stroke_width});
+  Chart chart(axes.width, axes.height, axes.title, make_axis(xs, axes.x_range, axes.log_x, "x"),
+              make_axis(ys, axes.y_range, axes.log_y, "y"), legend_width(legend), axes.equal_aspect);
+  chart.axes(axes.x_label, axes.y_label);
+  chart.begin_data();
+  // The outlines' lines, sampled every 4 px, as 3 px obstacles for the labels.
+  std::vector<LabelBox> obstacles;
+  for (const SvgOutline& o : outlines) {
+    std::string shape = "<g class=\"outline\">\n";
+    if (!o.name.empty()) shape += "<title>" + xml_escape(o.name) + "</title>\n";
+    std::vector<std::pair<double, double>> run;
+    const auto flush = [&](bool close) {
+      if (run.size() >= 2) {
+        shape += std::string(close ? "<polygon" : "<polyline") + " fill=\"" +
+                 (close && !o.fill.empty() ? xml_escape(o.fill) : std::string("none")) + "\" stroke=\"" +
+                 xml_escape(o.stroke) + "\" stroke-width=\"" + number(o.stroke_width) + "\"" + dash_attribute(o.dash) +
+                 " points=\"";
+        for (std::size_t i = 0; i < run.size(); ++i)
+          shape += (i > 0 ? " " : "") + number(run[i].first) + "," + number(run[i].second);
+        shape += "\"/>\n";
+        std::vector<std::pair<double, double>> path = run;
+        if (close) path.push_back(run.front());
+        for (std::size_t i = 1; i < path.size(); ++i) {
+          const auto [x0, y0] = path[i - 1];
+          const auto [x1, y1] = path[i];
+          const int steps = std::min(2000, 1 + static_cast<int>(std::hypot(x1 - x0, y1 - y0) / 4.0));
+          for (int k = 0; k < steps; ++k) {
+            const double t = static_cast<double>(k) / steps;
+            const double x = x0 + t * (x1 - x0), y = y0 + t * (y1 - y0);
+            obstacles.push_back({x - 1.5, y - 1.5, x + 1.5, y + 1.5});
+          }
+        }
+      }
+      run.clear();
+    };
+    bool broken = false;
+    for (std::size_t i = 0; i < o.x.size(); ++i) {
+      if (chart.x_axis().drawable(o.x[i]) && chart.y_axis().drawable(o.y[i])) {
+        run.emplace_back(clamp_px(chart.px(o.x[i])), clamp_px(chart.py(o.y[i])));
+      } else {
+        broken = true;
+        flush(false);
+      }
+    }
+    flush(o.closed && !broken);
+    chart.raw(shape + "</g>\n");
+  }
+  chart.raw(draw_points(drawn, radii, chart, obstacles));
+  chart.end_data();
+  chart.legend(legend);
+  return chart.finish();
+}
+
+std::string svg_grid(const std::vector<std::string>& panels, int columns) {
+  if (columns < 1) throw InvalidArgument("svg_grid: columns must be >= 1");
+  // The size of a panel from its opening tag's width="W" height="H".
+  const auto size_of = [](const std::string& panel) {
+    const std::size_t end = panel.find('>');
+    const auto attribute = [&](const std::string& name) {
+      const std::size_t at = panel.find(" " + name + "=\"");
+      if (panel.rfind("<svg", 0) != 0 || at == std::string::npos || at > end)
+        throw InvalidArgument("svg_grid: a panel is not an <svg> element with width and height");
+      return std::stoi(panel.substr(at + name.size() + 3));
+    };
+    return std::pair{attribute("width"), attribute("height")};
+  };
+  std::string body;
+  int total_w = 0, y = 0;
+  for (std::size_t row = 0; row < panels.size(); row += static_cast<std::size_t>(columns)) {
+    int x = 0, row_h = 0;
+    for (std::size_t i = row; i < std::min(panels.size(), row + static_cast<std::size_t>(columns)); ++i) {
+      const auto [w, h] = size_of(panels[i]);
+      // The panel nested at (x, y): "<svg" followed by its position.
+      body += "<svg x=\"" + std::to_string(x) + "\" y=\"" + std::to_string(y) + "\"" + panels[i].substr(4);
+      x += w;
+      row_h = std::max(row_h, h);
+    }
+    total_w = std::max(total_w, x);
+    y += row_h;
+  }
+  return "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " + std::to_string(total_w) + " " +
+         std::to_string(y) + "\" width=\"" + std::to_string(total_w) + "\" height=\"" + std::to_string(y) +
+         "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"" + std::to_string(total_w) +
+         "\" height=\"" + std::to_string(y) + "\" fill=\"#ffffff\"/>\n" + body + "</svg>\n";
 }
 
 }  // namespace specshade

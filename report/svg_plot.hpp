@@ -64,12 +64,20 @@ struct SvgAxes {
                        // widened by its width so that it never covers a curve
   int width = 640;     // each 160..4096
   int height = 400;
+  bool equal_aspect = false;  // one unit as long on both axes (e.g. a chromaticity diagram): the plot area shrinks
+                              // in one direction, the image with it; linear axes only
+  // Line plots: the line styles. Empty: by the series' index k (solid, dashed, dotted,
+  // dash-dot, each series thinner than the one before, so that identical curves stay
+  // distinguishable). Else series k is dashed series_dashes[k % size] (SVG stroke-dasharray,
+  // "" solid), every line series_width px wide (> 0; 0: 1.6).
+  std::vector<std::string> series_dashes;
+  double series_width = 0.0;
 };
 
 // One polyline per series (a non-finite point, or one <= 0 on a log axis, breaks the line;
 // an isolated point is drawn as a dot). Throws InvalidArgument when x and y of a series
-// differ in length, for a range with min >= max, non-finite, or <= 0 on a log axis, or a bad
-// size.
+// differ in length, for a range with min >= max, non-finite, or <= 0 on a log axis, a bad
+// size, or equal_aspect with a log axis.
 std::string svg_line_plot(const std::vector<SvgSeries>& series, const SvgAxes& axes);
 
 struct SvgPoint {
@@ -83,5 +91,31 @@ struct SvgPoint {
 // beats in both x and y (smaller is better in both: the lower-left frontier). Points that
 // cannot be drawn (see svg_line_plot) are left out. Same errors as svg_line_plot.
 std::string svg_scatter_plot(const std::vector<SvgPoint>& points, const SvgAxes& axes, bool pareto_front = false);
+
+// A line drawn under the points of svg_diagram: a polyline, or with closed a polygon (the
+// last point joined to the first), optionally filled. Named outlines get a legend entry.
+struct SvgOutline {
+  std::string name;  // legend entry and <title>; empty: none
+  std::vector<double> x;
+  std::vector<double> y;  // same length as x
+  bool closed = false;
+  std::string stroke = "#333333";
+  std::string fill;  // empty: not filled
+  double stroke_width = 1.2;
+  std::string dash;  // SVG stroke-dasharray, empty: solid
+};
+
+// Outlines (in order, under the points), labelled points (dots as in svg_scatter_plot) and
+// marks (smaller dots, e.g. ticks along a curve, labelled after the points) on shared axes
+// (ranges from the data of all unless given). Labels are placed as in svg_scatter_plot and
+// also kept off the outlines' lines where a free place exists. Errors as svg_line_plot.
+std::string svg_diagram(const std::vector<SvgOutline>& outlines, const std::vector<SvgPoint>& points,
+                        const std::vector<SvgPoint>& marks, const SvgAxes& axes);
+
+// Complete <svg> elements of this file's functions, tiled into one <svg> in rows of
+// `columns` panels (each row as high as its highest panel), e.g. a spectrum plot and a
+// chromaticity diagram in one .svg file. Throws InvalidArgument for columns < 1 or a panel
+// not made here (no width / height attribute).
+std::string svg_grid(const std::vector<std::string>& panels, int columns);
 
 }  // namespace specshade

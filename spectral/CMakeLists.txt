@@ -22,3 +22,9 @@ specshade_add_library(spectral
 # io/text_input.cpp; nothing to link.
 find_path(FAST_FLOAT_INCLUDE_DIR fast_float/fast_float.h REQUIRED)
 target_include_directories(specshade_spectral PRIVATE ${FAST_FLOAT_INCLUDE_DIR})
+
+# pugixml (Debian libpugixml-dev): the XML parser of io/cxf_reader.cpp. PRIVATE, but the
+# static library's export still names pugixml::pugixml for the link step, hence the
+# find_dependency(pugixml) in cmake/specshadeConfig.cmake.in.
+find_package(pugixml CONFIG REQUIRED)
+target_link_libraries(specshade_spectral PRIVATE pugixml::pugixml)

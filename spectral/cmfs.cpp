@@ -13,9 +13,15 @@ namespace {
 constexpr std::array kObserverNames{EnumName<Observer>{Observer::CIE1931_2deg, "cie1931-2"},
                                     EnumName<Observer>{Observer::CIE1931_2deg, "2"},
                                     EnumName<Observer>{Observer::CIE1931_2deg, "cie1931"},
+                                    EnumName<Observer>{Observer::CIE1931_2deg, "1931_2"},
+                                    EnumName<Observer>{Observer::CIE1931_2deg, "cie1931_2"},
+                                    EnumName<Observer>{Observer::CIE1931_2deg, "CIE 1931 2 Degree Standard Observer"},
                                     EnumName<Observer>{Observer::CIE1964_10deg, "cie1964-10"},
                                     EnumName<Observer>{Observer::CIE1964_10deg, "10"},
-                                    EnumName<Observer>{Observer::CIE1964_10deg, "cie1964"}};
+                                    EnumName<Observer>{Observer::CIE1964_10deg, "cie1964"},
+                                    EnumName<Observer>{Observer::CIE1964_10deg, "1964_10"},
+                                    EnumName<Observer>{Observer::CIE1964_10deg, "cie1964_10"},
+                                    EnumName<Observer>{Observer::CIE1964_10deg, "CIE 1964 10 Degree Standard Observer"}};
 
 }  // namespace
 

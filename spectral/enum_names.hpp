@@ -7,7 +7,10 @@
 #include <string>
 #include <string_view>
 
+#include <vector>
+
 #include "spectral/errors.hpp"
+#include "spectral/nearest_name.hpp"
 
 namespace specshade {
 
@@ -38,13 +41,17 @@ std::string enum_name_list(const std::array<EnumName<Enum>, N>& names) {
   return out;
 }
 
-// The value named `name`. Throws InvalidArgument "unknown <what> '<name>' (expected a, b or c)".
+// The value named `name`, in any case. Throws InvalidArgument "unknown <what> '<name>' (did you
+// mean 'b'?) (expected a, b or c)", the first parenthesis when a name is near (nearest_name.hpp).
 template <class Enum, std::size_t N>
 Enum parse_enum(std::string_view name, const std::array<EnumName<Enum>, N>& names, std::string_view what) {
   for (const EnumName<Enum>& entry : names)
-    if (entry.name == name) return entry.value;
+    if (equals_ignoring_case(entry.name, name)) return entry.value;
+  std::vector<std::string> known;
+  for (const EnumName<Enum>& entry : names) known.emplace_back(entry.name);
   std::string message("unknown ");
-  message.append(what).append(" '").append(name).append("' (expected ").append(enum_name_list(names)).append(")");
+  message.append(what).append(" '").append(name).append("'").append(did_you_mean(name, known));
+  message.append(" (expected ").append(enum_name_list(names)).append(")");
   throw InvalidArgument(message);
 }
 

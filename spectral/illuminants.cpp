@@ -10,6 +10,7 @@
 #include "spectral/datasets.hpp"
 #include "spectral/daylight.hpp"
 #include "spectral/errors.hpp"
+#include "spectral/nearest_name.hpp"
 
 namespace specshade {
 
@@ -59,11 +60,18 @@ std::optional<SpectralDistribution> daylight_5nm_table(const std::string& name) 
                               Extrapolation::Constant);
 }
 
+// The canonical spelling of a name typed in any case: upper case but the "-1nm" suffix; and
+// colour-science's FL1..FL12 for the CIE's F1..F12 (FL3.1..FL3.15 are their own series).
 std::string normalise(std::string_view name) {
   std::string n(name);
-  if (n.size() > 2 && (n.rfind("fl", 0) == 0)) n[0] = 'F', n[1] = 'L';
-  if (n.size() > 4 && n.rfind("led-", 0) == 0) {
-    std::transform(n.begin(), n.end(), n.begin(), [](unsigned char c) { return std::toupper(c); });
+  std::transform(n.begin(), n.end(), n.begin(), [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+  if (n.ends_with("-1NM")) n.replace(n.size() - 2, 2, "nm");
+  if (n.rfind("FL", 0) == 0) {
+    std::size_t digits_end = 2;
+    while (digits_end < n.size() && std::isdigit(static_cast<unsigned char>(n[digits_end]))) ++digits_end;
+    const bool alias = digits_end > 2 && digits_end <= 4 && (digits_end == n.size() || n[digits_end] == '-') &&
+                       std::stoi(n.substr(2, digits_end - 2)) >= 1 && std::stoi(n.substr(2, digits_end - 2)) <= 12;
+    if (alias) n.erase(1, 1);
   }
   return n;
 }
@@ -106,8 +114,8 @@ SpectralDistribution illuminant(std::string_view requested) {
     sd.set_name(name);
     return sd;
   }
-  throw InvalidArgument("unknown illuminant '" + std::string(requested) +
-                        "' (expected A, C, D50, D55, D65, D75, E, F1..F12, FL3.1..FL3.15, F1-1nm.., LED-B1..LED-V2, "
+  throw InvalidArgument("unknown illuminant '" + std::string(requested) + "'" + did_you_mean(requested, illuminant_names()) +
+                        " (expected A, C, D50, D55, D65, D75, E, F1..F12, FL3.1..FL3.15, F1-1nm.., LED-B1..LED-V2, "
                         "D<kelvin> for CIE daylight at 4000-25000 K, BB<kelvin> for a blackbody (CIE 015 c2; BB<kelvin>-CODATA for "
                         "CODATA 2018 hc/k), or a file)");
 }

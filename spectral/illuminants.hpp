@@ -22,8 +22,9 @@ namespace specshade {
 //   D<kelvin>  (4 or 5 digits)       CIE daylight of that CCT (D4000 ... D25000), computed
 //   BB<kelvin>                       blackbody (Planckian radiator, CIE 015 c2), 100 at 560 nm
 //   BB<kelvin>-CODATA                the same with CODATA 2018 hc/k for c2
-// Names are case-sensitive as written above (fl and led prefixes are also accepted in lower
-// case). Throws InvalidArgument listing the valid forms for an unknown name.
+// Names are read in any case (d65, led-b1, f2-1NM), and colour-science's FL1 ... FL12 name F1
+// ... F12. Throws InvalidArgument listing the valid forms for an unknown name, with the
+// nearest tabulated name when one is near (d56: did you mean 'D65'?).
 SpectralDistribution illuminant(std::string_view name);
 
 // The tabulated names (not the D<kelvin> and BB<kelvin> families).

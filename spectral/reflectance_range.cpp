@@ -63,4 +63,10 @@ std::string reflectance_range_warning(const SpectralDistribution& reflectance) {
   return range_warning(values, reflectance.wavelengths_nm(), {std::string()});
 }
 
+bool looks_like_percent(const MultiSpectralDistributions& reflectances) {
+  if (reflectances.values().size() == 0) return false;
+  const double largest = reflectances.values().maxCoeff();
+  return largest > 2.0 && largest <= 150.0;
+}
+
 }  // namespace specshade

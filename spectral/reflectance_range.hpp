@@ -19,4 +19,10 @@ namespace specshade {
 std::string reflectance_range_warning(const MultiSpectralDistributions& reflectances);
 std::string reflectance_range_warning(const SpectralDistribution& reflectance);
 
+// Whether reflectances look like percentages: the largest value is above 2 (no fraction of
+// light reflected is, fluorescent samples reach ~1.5) and at most 150 (percent, fluorescence
+// included). (The CGATS reader divides by 100 above 2 itself, from the file's own keywords:
+// cgats_reader.hpp.)
+bool looks_like_percent(const MultiSpectralDistributions& reflectances);
+
 }  // namespace specshade

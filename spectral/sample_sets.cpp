@@ -11,6 +11,7 @@ const std::map<std::string, std::string, std::less<>>& builtin_sets() {
       {"colorchecker", "reflectances/colorchecker_babelcolor_avg.csv"},
       {"colorchecker-ohta", "reflectances/colorchecker_ohta.csv"},
       {"cri-tcs", "reflectances/cie_cri_tcs.csv"},
+      {"cie224-ces", "reflectances/cie224_2017_ces_1nm.csv"},
   };
   return sets;
 }

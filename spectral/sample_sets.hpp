@@ -9,7 +9,8 @@
 
 namespace specshade {
 
-// The names, sorted: colorchecker (BabelColor average), colorchecker-ohta, cri-tcs.
+// The names, sorted: cie224-ces (CIE 224:2017 colour evaluation samples, 1 nm), colorchecker
+// (BabelColor average), colorchecker-ohta, cri-tcs.
 std::vector<std::string> builtin_sample_set_names();
 
 // The dataset path (datasets.hpp) of a built-in set, or nullopt for another name.

@@ -18,6 +18,9 @@ struct SpectralTable {
   // What the reader accepted but the user should know, each "FILE:LINE: message" (e.g. a
   // header keyword that contradicts the field names, which were used instead).
   std::vector<std::string> warnings;
+  // How the reader understood the file where it had to choose, each "FILE:LINE: message"
+  // (e.g. metadata lines above the header skipped, trailing columns ignored).
+  std::vector<std::string> notes;
 
   std::optional<std::string> metadata_value(const std::string& key) const {
     const auto it = metadata.find(key);

@@ -75,3 +75,14 @@ set_tests_properties(cli_bench PROPERTIES FIXTURES_SETUP bench_report PASS_REGUL
 add_test(NAME cli_bench_report_renders_in_chromium
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh ${CMAKE_CURRENT_BINARY_DIR}/bench_report/index.html)
 set_tests_properties(cli_bench_report_renders_in_chromium PROPERTIES FIXTURES_REQUIRED bench_report)
+
+# `specshade plot`: spectra and both chromaticity diagrams of the ColorChecker as an HTML page,
+# and the page in a browser. cli_plot_test.cpp parses the SVG with pugixml.
+find_package(pugixml CONFIG REQUIRED)
+target_link_libraries(specshade_tests PRIVATE pugixml::pugixml)
+add_test(NAME cli_plot_colorchecker
+         COMMAND specshade plot colorchecker --chromaticity=both -o ${CMAKE_CURRENT_BINARY_DIR}/plot_report.html)
+set_tests_properties(cli_plot_colorchecker PROPERTIES FIXTURES_SETUP plot_report)
+add_test(NAME cli_plot_renders_in_chromium
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh ${CMAKE_CURRENT_BINARY_DIR}/plot_report.html)
+set_tests_properties(cli_plot_renders_in_chromium PROPERTIES FIXTURES_REQUIRED plot_report TIMEOUT 300)

@@ -14,11 +14,12 @@ namespace {
 
 using test_support::run_cli;
 
-std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
+std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
   std::vector<std::vector<std::string>> rows;
   std::istringstream in(text);
   std::string line;
   while (std::getline(in, line)) {
+    if (line.rfind("#", 0) == 0) continue;  // the settings
     std::vector<std::string> cells;
     std::stringstream s(line);
     std::string cell;
@@ -28,12 +29,24 @@ std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
   return rows;
 }
 
+// The rows of one illuminant's output without its illuminant column: sample, X, Y, Z, ...
+std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
+  auto rows = csv_rows(text);
+  EXPECT_EQ(rows.at(0).at(1), "illuminant");
+  for (auto& row : rows) row.erase(row.begin() + 1);
+  return rows;
+}
+
 TEST(CliColour, DefaultPrintsTheColorCheckerUnderD65) {
   const auto r = run_cli({"colour"});
   ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("# illuminant: D65\n# observer: cie1931-2\n# method: astm-e308\n", 0), 0u) << r.out;
+  const auto raw = csv_rows(r.out);
+  EXPECT_EQ(raw[0], (std::vector<std::string>{"sample", "illuminant", "X", "Y", "Z", "x", "y", "L", "a", "b", "R", "G", "B",
+                                              "out_of_gamut"}));
+  EXPECT_EQ(raw[1][1], "D65");
   const auto rows = parse_csv(r.out);
   ASSERT_EQ(rows.size(), 25u);
-  EXPECT_EQ(rows[0], (std::vector<std::string>{"sample", "X", "Y", "Z", "x", "y", "L", "a", "b", "R", "G", "B", "out_of_gamut"}));
   EXPECT_EQ(rows[1][0], "dark_skin");
   EXPECT_EQ(rows[19][0], "white_9.5");
   // white 9.5 is nearly neutral: a*, b* small and sRGB (D65 white) nearly grey.
@@ -138,7 +151,7 @@ TEST(CliColour, OutputFileIsWrittenAtomicallyAndKeptOnFailure) {
   ASSERT_EQ(run_cli({"colour", "-o", path}).status, 0);
   std::ifstream first(path);
   const std::string before((std::istreambuf_iterator<char>(first)), {});
-  EXPECT_EQ(before.rfind("sample,X,Y,Z", 0), 0u);
+  EXPECT_NE(before.find("\nsample,illuminant,X,Y,Z"), std::string::npos);
   // A failing run (unknown illuminant) leaves the earlier output intact.
   EXPECT_EQ(run_cli({"colour", "--illuminant", "nope", "-o", path}).status, 1);
   std::ifstream second(path);

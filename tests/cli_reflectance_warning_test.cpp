@@ -40,15 +40,28 @@ class CliReflectanceWarning : public ::testing::Test {
 };
 
 TEST_F(CliReflectanceWarning, ColourWarnsAndContinues) {
+  // Column a up to 93.3 makes the file look like percent: divided by 100, with a note; what
+  // is still outside [0, 1] then warns.
   const auto r = run_cli({"colour", path("paints.csv")});
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 4);  // header + three samples
-  EXPECT_NE(r.err.find("specshade: warning: " + path("paints.csv") +
-                       ": values above 1 (max 93.3 in column 'a' at 580 nm; 2 of 3 columns); "
-                       "values below 0 (min -0.003 in column 'c' at 380 nm; 1 of 3 columns)"),
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n') - std::count(r.out.begin(), r.out.end(), '#'), 4);  // header + 3
+  EXPECT_NE(r.err.find("specshade: note: " + path("paints.csv") +
+                       ": reflectances up to 93.3 read as percent and divided by 100 (--scale 1 to use them as they are)"),
             std::string::npos)
       << r.err;
-  EXPECT_NE(r.err.find("read as reflectances (use --emissive for light sources), used as given"), std::string::npos);
+  EXPECT_NE(r.err.find("specshade: warning: " + path("paints.csv") +
+                       ": values below 0 (min -3e-05 in column 'c' at 380 nm; 1 of 3 columns)"),
+            std::string::npos)
+      << r.err;
+  // --scale 1: as given, and warned about.
+  const auto as_given = run_cli({"colour", "--scale", "1", path("paints.csv")});
+  ASSERT_EQ(as_given.status, 0) << as_given.err;
+  EXPECT_NE(as_given.err.find("specshade: warning: " + path("paints.csv") +
+                              ": values above 1 (max 93.3 in column 'a' at 580 nm; 2 of 3 columns); "
+                              "values below 0 (min -0.003 in column 'c' at 380 nm; 1 of 3 columns)"),
+            std::string::npos)
+      << as_given.err;
+  EXPECT_NE(as_given.err.find("read as reflectances (use --emissive for light sources), used as given"), std::string::npos);
   // The same with -o: the file is written.
   ASSERT_EQ(run_cli({"colour", path("paints.csv"), "-o", path("out.csv")}).status, 0);
   EXPECT_TRUE(fs::exists(path("out.csv")));
@@ -57,10 +70,10 @@ TEST_F(CliReflectanceWarning, ColourWarnsAndContinues) {
 TEST_F(CliReflectanceWarning, NoWarningForLightSourcesOrTheBuiltInSets) {
   const auto emissive = run_cli({"colour", "--emissive", path("paints.csv")});
   EXPECT_EQ(emissive.status, 0);
-  EXPECT_EQ(emissive.err, "");
+  EXPECT_EQ(emissive.err.find("warning"), std::string::npos) << emissive.err;  // notes only (the range's extension)
   const auto builtin = run_cli({"colour", "colorchecker", "cri-tcs", "colorchecker-ohta"});
   EXPECT_EQ(builtin.status, 0);
-  EXPECT_EQ(builtin.err, "");
+  EXPECT_EQ(builtin.err.find("warning"), std::string::npos) << builtin.err;
 }
 
 TEST_F(CliReflectanceWarning, SceneMaterialsWarnWithTheirLine) {

@@ -44,7 +44,7 @@ TEST(DisplayMode, ParseAndToStringRoundTrip) {
   EXPECT_EQ(to_string(DisplayMode::Paper), "paper");
   EXPECT_EQ(to_string(DisplayMode::Colorimetric), "colorimetric");
   for (DisplayMode mode : {DisplayMode::Paper, DisplayMode::Colorimetric}) EXPECT_EQ(parse_display_mode(to_string(mode)), mode);
-  EXPECT_THROW(parse_display_mode("Paper"), InvalidArgument);
+  EXPECT_EQ(parse_display_mode("Paper"), DisplayMode::Paper);  // names are read in any case
   try {
     parse_display_mode("srgb");
     FAIL() << "expected InvalidArgument";

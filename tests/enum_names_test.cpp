@@ -25,11 +25,18 @@ TEST(EnumNames, AliasesParseAndTheFirstEntryIsTheName) {
 }
 
 TEST(EnumNames, UnknownNameListsTheCanonicalNames) {
+  EXPECT_EQ(parse_enum("Circle", kShapeNames, "shape"), Shape::Circle);  // names are read in any case
   try {
-    parse_enum("Circle", kShapeNames, "shape");  // names are case-sensitive
+    parse_enum("hexagon", kShapeNames, "shape");
     FAIL() << "no exception";
   } catch (const InvalidArgument& e) {
-    EXPECT_STREQ(e.what(), "unknown shape 'Circle' (expected circle, square or triangle)");
+    EXPECT_STREQ(e.what(), "unknown shape 'hexagon' (expected circle, square or triangle)");
+  }
+  try {
+    parse_enum("sqare", kShapeNames, "shape");  // one edit from a name: named
+    FAIL() << "no exception";
+  } catch (const InvalidArgument& e) {
+    EXPECT_STREQ(e.what(), "unknown shape 'sqare' (did you mean 'square'?) (expected circle, square or triangle)");
   }
   EXPECT_THROW(enum_name(static_cast<Shape>(7), kShapeNames), InvalidArgument);
 }

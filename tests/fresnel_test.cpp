@@ -187,7 +187,7 @@ TEST(FresnelModels, ParseAndToStringRoundTrip) {
   EXPECT_EQ(parse_fresnel_model("eq19"), FresnelModel::CookTorranceFromR);
   EXPECT_EQ(parse_fresnel_model("conductor"), FresnelModel::ExactConductor);
   EXPECT_EQ(parse_fresnel_model("schlick"), FresnelModel::Schlick);
-  EXPECT_THROW(parse_fresnel_model("Schlick"), InvalidArgument);
+  EXPECT_EQ(parse_fresnel_model("Schlick"), FresnelModel::Schlick);  // names are read in any case
   try {
     parse_fresnel_model("fresnel");
     FAIL();

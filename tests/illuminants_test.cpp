@@ -63,8 +63,21 @@ TEST(Illuminants, NamesResolve) {
   EXPECT_NEAR(illuminant("D4000")(560.0), 100.0, 1e-12);
   EXPECT_NEAR(illuminant("D10000")(560.0), 100.0, 1e-12);
   EXPECT_NEAR(illuminant("BB2856")(560.0), 100.0, 1e-12);
-  for (const char* bad : {"D65x", "D400", "D123456", "F13", "LED-B9", "", "d65"})
+  for (const char* bad : {"D65x", "D400", "D123456", "F13", "LED-B9", "", "FL13", "FL3.16"})
     EXPECT_THROW(illuminant(bad), InvalidArgument) << bad;
+  // Names in any case; colour-science's FL1..FL12 are F1..F12 (FL3.x stay their own series).
+  EXPECT_EQ(illuminant("d65").values(), illuminant("D65").values());
+  EXPECT_EQ(illuminant("f2-1NM").values(), illuminant("F2-1nm").values());
+  EXPECT_EQ(illuminant("FL2").values(), illuminant("F2").values());
+  EXPECT_EQ(illuminant("fl11").values(), illuminant("F11").values());
+  EXPECT_EQ(illuminant("FL12-1nm").values(), illuminant("F12-1nm").values());
+  EXPECT_NE(illuminant("FL3.1").values(), illuminant("F3").values());
+  try {
+    illuminant("D6S");
+    FAIL() << "no exception";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown illuminant 'D6S' (did you mean 'D65'?)"), std::string::npos) << e.what();
+  }
 }
 
 // Wien's displacement law: the blackbody peak is at b / T with b = 2.897771955e-3 m·K (CODATA

@@ -41,40 +41,91 @@ double hue_prime_deg(double a_prime, double b) {
   return h + 0.0;
 }
 
+// ΔC*ab (test - reference) and ΔH*ab signed by the hue angle difference (CIE 015:2018,
+// CIELAB colour differences): ΔH*² = Δa*² + Δb*² - ΔC*², >= 0 up to rounding.
+struct ChromaHueDifference {
+  double C_1, delta_C, delta_H;
+};
+
+ChromaHueDifference chroma_hue_difference(const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2) {
+  const double C_1 = std::hypot(Lab_1.y(), Lab_1.z());
+  const double C_2 = std::hypot(Lab_2.y(), Lab_2.z());
+  const double delta_C = C_2 - C_1;
+  const double delta_a = Lab_2.y() - Lab_1.y();
+  const double delta_b = Lab_2.z() - Lab_1.z();
+  const double delta_H_2 = std::max(0.0, delta_a * delta_a + delta_b * delta_b - delta_C * delta_C);
+  // sign of sin(h2 - h1) = sign of (a1 b2 - a2 b1)
+  const double cross = Lab_1.y() * Lab_2.z() - Lab_2.y() * Lab_1.z();
+  return {C_1, delta_C, std::copysign(std::sqrt(delta_H_2), cross < 0.0 ? -1.0 : 1.0)};
+}
+
+ColourDifferenceTerms finite_terms(ColourDifferenceTerms terms, const char* what) {
+  finite_result(terms.delta_E, what);
+  if (!std::isfinite(terms.delta_L) || !std::isfinite(terms.delta_C) || !std::isfinite(terms.delta_H))
+    throw InvalidArgument(std::string(what) + ": L*a*b* values too large, ΔE overflows");
+  return terms;
+}
+
 }  // namespace
+
+ColourDifferenceTerms delta_E_CIE1976_terms(const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2) {
+  require_finite(Lab_1, Lab_2, "delta_E_CIE1976");
+  const ChromaHueDifference d = chroma_hue_difference(Lab_1, Lab_2);
+  return finite_terms({(Lab_1 - Lab_2).stableNorm(), Lab_2.x() - Lab_1.x(), d.delta_C, d.delta_H}, "delta_E_CIE1976");
+}
+
+ColourDifferenceTerms delta_E_CIE1994_terms(const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2,
+                                            CIE1994Application application) {
+  require_finite(Lab_1, Lab_2, "delta_E_CIE1994");
+  const bool textiles = application == CIE1994Application::Textiles;
+  const double k_L = textiles ? 2.0 : 1.0;
+  const double K_1 = textiles ? 0.048 : 0.045;
+  const double K_2 = textiles ? 0.014 : 0.015;
+  const ChromaHueDifference d = chroma_hue_difference(Lab_1, Lab_2);
+  const double S_L = 1.0;
+  const double S_C = 1.0 + K_1 * d.C_1;
+  const double S_H = 1.0 + K_2 * d.C_1;
+  const double l = (Lab_2.x() - Lab_1.x()) / (k_L * S_L);
+  const double c = d.delta_C / S_C;
+  const double h = d.delta_H / S_H;
+  return finite_terms({std::sqrt(l * l + c * c + h * h), l, c, h}, "delta_E_CIE1994");
+}
+
+double delta_E_CIE1994(const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2, CIE1994Application application) {
+  return delta_E_CIE1994_terms(Lab_1, Lab_2, application).delta_E;
+}
+
+ColourDifferenceTerms delta_E_CMC_terms(const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2, double l, double c) {
+  require_finite(Lab_1, Lab_2, "delta_E_CMC");
+  if (!(std::isfinite(l) && std::isfinite(c) && l > 0.0 && c > 0.0))
+    throw InvalidArgument("delta_E_CMC: l and c must be finite and > 0");
+  const ChromaHueDifference d = chroma_hue_difference(Lab_1, Lab_2);
+  const double L_1 = Lab_1.x(), C_1 = d.C_1;
+  const double S_L = L_1 < 16.0 ? 0.511 : 0.040975 * L_1 / (1.0 + 0.01765 * L_1);
+  const double S_C = 0.0638 * C_1 / (1.0 + 0.0131 * C_1) + 0.638;
+  const double h_1 = hue_prime_deg(Lab_1.y(), Lab_1.z());
+  const double T = h_1 >= 164.0 && h_1 <= 345.0 ? 0.56 + std::abs(0.2 * std::cos((h_1 + 168.0) * kRadiansPerDegree))
+                                                 : 0.36 + std::abs(0.4 * std::cos((h_1 + 35.0) * kRadiansPerDegree));
+  const double C_1_4 = C_1 * C_1 * C_1 * C_1;
+  const double F = std::sqrt(C_1_4 / (C_1_4 + 1900.0));
+  const double S_H = S_C * (F * T + 1.0 - F);
+  const double dl = (Lab_2.x() - L_1) / (l * S_L);
+  const double dc = d.delta_C / (c * S_C);
+  const double dh = d.delta_H / S_H;
+  return finite_terms({std::sqrt(dl * dl + dc * dc + dh * dh), dl, dc, dh}, "delta_E_CMC");
+}
+
+double delta_E_CMC(const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2, double l, double c) {
+  return delta_E_CMC_terms(Lab_1, Lab_2, l, c).delta_E;
+}
 
 double delta_E_CIE1976(const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2) {
   require_finite(Lab_1, Lab_2, "delta_E_CIE1976");
   return finite_result((Lab_1 - Lab_2).stableNorm(), "delta_E_CIE1976");
 }
 
-double delta_E_CIE1994(const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2, CIE1994Application application) {
-  require_finite(Lab_1, Lab_2, "delta_E_CIE1994");
-  const bool textiles = application == CIE1994Application::Textiles;
-  const double k_L = textiles ? 2.0 : 1.0;
-  const double K_1 = textiles ? 0.048 : 0.045;
-  const double K_2 = textiles ? 0.014 : 0.015;
-
-  const double C_1 = std::hypot(Lab_1.y(), Lab_1.z());
-  const double C_2 = std::hypot(Lab_2.y(), Lab_2.z());
-  const double S_L = 1.0;
-  const double S_C = 1.0 + K_1 * C_1;
-  const double S_H = 1.0 + K_2 * C_1;
-
-  const double delta_L = Lab_1.x() - Lab_2.x();
-  const double delta_C = C_1 - C_2;
-  const double delta_a = Lab_1.y() - Lab_2.y();
-  const double delta_b = Lab_1.z() - Lab_2.z();
-  // ΔH*² = Δa*² + Δb*² - ΔC*², >= 0 up to rounding.
-  const double delta_H_2 = std::max(0.0, delta_a * delta_a + delta_b * delta_b - delta_C * delta_C);
-
-  const double l = delta_L / (k_L * S_L);
-  const double c = delta_C / S_C;
-  return finite_result(std::sqrt(l * l + c * c + delta_H_2 / (S_H * S_H)), "delta_E_CIE1994");
-}
-
-double delta_E_CIE2000(const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2, double k_L, double k_C,
-                       double k_H) {
+ColourDifferenceTerms delta_E_CIE2000_terms(const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2, double k_L,
+                                            double k_C, double k_H) {
   require_finite(Lab_1, Lab_2, "delta_E_CIE2000");
   if (!(std::isfinite(k_L) && std::isfinite(k_C) && std::isfinite(k_H) && k_L > 0.0 && k_C > 0.0 && k_H > 0.0))
     throw InvalidArgument("delta_E_CIE2000: k_L, k_C and k_H must be finite and > 0");
@@ -139,7 +190,12 @@ double delta_E_CIE2000(const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_
   const double c = delta_C_p / (k_C * S_C);
   const double h = delta_H_p / (k_H * S_H);
   // |R_T| < 2 makes the form positive definite; max() guards the rounding.
-  return finite_result(std::sqrt(std::max(0.0, l * l + c * c + h * h + R_T * c * h)), "delta_E_CIE2000");
+  return finite_terms({std::sqrt(std::max(0.0, l * l + c * c + h * h + R_T * c * h)), l, c, h}, "delta_E_CIE2000");
+}
+
+double delta_E_CIE2000(const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2, double k_L, double k_C,
+                       double k_H) {
+  return delta_E_CIE2000_terms(Lab_1, Lab_2, k_L, k_C, k_H).delta_E;
 }
 
 }  // namespace specshade

@@ -1,7 +1,14 @@
 #pragma once
 // Colour differences between two CIE 1976 L*a*b* colours: CIE 1976 (ΔE*ab), CIE 1994
-// (ΔE*94, CIE 116-1995) and CIEDE2000 (ΔE00, CIE 142-2001), named as in colour-science.
-// Inputs must be finite (InvalidArgument otherwise); results are finite and >= 0.
+// (ΔE*94, CIE 116-1995), CMC l:c (Clarke, McDonald & Rigg 1984; ISO 105-J03) and CIEDE2000
+// (ΔE00, CIE 142-2001), named as in colour-science. Inputs must be finite (InvalidArgument
+// otherwise); results are finite and >= 0.
+//
+// The *_terms functions also give the lightness, chroma and hue terms of which ΔE is the
+// (weighted) norm, each divided by its weighting function as in the formula, and signed test
+// minus reference (Lab_2 - Lab_1): dL > 0 is a lighter test, dC > 0 a more chromatic one, dH
+// the sign of the hue angle difference (counter-clockwise positive). ΔE² = dL² + dC² + dH²,
+// but for CIEDE2000's rotation term R_T dC dH.
 
 #include <Eigen/Core>
 
@@ -28,5 +35,22 @@ double delta_E_CIE1994(const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_
 // k_L, k_C, k_H must be finite and > 0.
 double delta_E_CIE2000(const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2, double k_L = 1.0,
                        double k_C = 1.0, double k_H = 1.0);
+
+// CMC l:c with SL, SC, SH of the reference Lab_1 (not symmetric); l = 2, c = 1 is the
+// acceptability setting, l = c = 1 perceptibility. l and c finite and > 0.
+double delta_E_CMC(const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2, double l = 2.0, double c = 1.0);
+
+struct ColourDifferenceTerms {
+  double delta_E;
+  double delta_L, delta_C, delta_H;  // weighted, signed test - reference (above)
+};
+
+ColourDifferenceTerms delta_E_CIE1976_terms(const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2);
+ColourDifferenceTerms delta_E_CIE1994_terms(const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2,
+                                            CIE1994Application application = CIE1994Application::GraphicArts);
+ColourDifferenceTerms delta_E_CMC_terms(const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2, double l = 2.0,
+                                        double c = 1.0);
+ColourDifferenceTerms delta_E_CIE2000_terms(const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2, double k_L = 1.0,
+                                            double k_C = 1.0, double k_H = 1.0);
 
 }  // namespace specshade

@@ -516,6 +516,8 @@ SpectralTable to_spectral_table(const Table& t, const std::string& source) {
                        "SPECTRAL_NORM is " + t.keywords.at("SPECTRAL_NORM").value + "; expected a positive number");
     values /= *norm;
   } else if (!is_emissive(t) && values.size() > 0 && values.maxCoeff() > 2.0) {
+    result.notes.push_back(fmt::format("{}: values up to {:g} and no SPECTRAL_NORM: read as percent, divided by 100",
+                                       source, values.maxCoeff()));
     values /= 100.0;
     result.metadata["scale"] = "percent";
   }

@@ -1,157 +1,383 @@
 #include "spectral/io/csv_reader.hpp"
 
 #include <fmt/format.h>
-#include <sstream>
+
+#include <algorithm>
+#include <array>
+#include <optional>
 #include <vector>
 
 #include "spectral/errors.hpp"
+#include "spectral/io/delimited_text.hpp"
 #include "spectral/io/text_input.hpp"
 
 namespace specshade {
 
 namespace {
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-  if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = s.substr(1, s.size() - 2);
-  return s;
-}
+using Fields = std::vector<std::string_view>;
 
-std::vector<std::string_view> split(std::string_view line, char separator) {
-  std::vector<std::string_view> cells;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t end = line.find(separator, start);
-    cells.push_back(trim(line.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start)));
-    if (end == std::string_view::npos) break;
-    start = end + 1;
-  }
-  return cells;
+char ascii_lower(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  std::transform(out.begin(), out.end(), out.begin(), ascii_lower);
+  return out;
 }
 
 // Shortest form (%g): 3.8e-07 and 0.38, which std::to_string would print as 0.000000.
 std::string format_number(double value) { return fmt::format("{:g}", value); }
 
-char detect_separator(std::string_view header) {
-  for (char c : {',', ';', '\t'})
-    if (header.find(c) != std::string_view::npos) return c;
-  return ',';
+// A header cell that names a wavelength column ("wavelength_nm", "Wavelength (nm)", "nm").
+bool names_wavelength_column(std::string_view cell) {
+  const std::string name = lower(cell);
+  if (name.rfind("wavelength", 0) == 0 || name.rfind("lambda", 0) == 0 || name.rfind("\xCE\xBB", 0) == 0) return true;
+  return name == "nm" || name == "wl" || name == "wl_nm" || name == "wl (nm)";
 }
 
-SpectralTable parse_spectral_csv(std::string_view text_with_bom, const std::string& source) {
-  const std::string_view input = without_utf8_bom(text_with_bom);
-  SpectralTable table;
-  table.source = source;
-  std::vector<std::string> labels;
-  std::vector<double> wavelengths;
-  std::vector<std::vector<double>> rows;
-  char separator = ',';
-  bool have_header = false;
-  std::size_t line_number = 0;
-  std::size_t header_line = 0;
-  std::size_t first_data_line = 0;
+struct HeaderWavelength {
+  double wavelength_nm;
+  std::string prefix;  // lower case, e.g. "spec_"; empty for a bare number
+};
 
-  // Lines as std::getline splits them: at '\n', a final line without one included.
-  for (std::size_t position = 0; position < input.size();) {
-    const std::size_t newline = input.find('\n', position);
-    const std::string_view line =
-        input.substr(position, newline == std::string_view::npos ? std::string_view::npos : newline - position);
-    position = newline == std::string_view::npos ? input.size() : newline + 1;
-    ++line_number;
-    const std::string_view text = trim(line);
-    if (text.empty()) continue;
-    if (text.front() == '#') {
-      if (have_header) continue;
-      const std::string_view body = trim(text.substr(1));
-      const std::size_t colon = body.find(':');
-      if (colon != std::string_view::npos && colon > 0 && body.substr(0, colon).find(' ') == std::string_view::npos)
-        table.metadata[std::string(trim(body.substr(0, colon)))] = std::string(trim(body.substr(colon + 1)));
+// A header cell read as a wavelength: 380, 380nm, 380 nm, nm380, R380, SPEC_380, spectral_380.
+std::optional<HeaderWavelength> header_wavelength(std::string_view cell) {
+  std::string_view s = cell;
+  if (s.size() > 2 && ascii_lower(s[s.size() - 1]) == 'm' && ascii_lower(s[s.size() - 2]) == 'n')
+    s = trim_blanks(s.substr(0, s.size() - 2));
+  std::size_t digits = 0;
+  while (digits < s.size() && !(s[digits] >= '0' && s[digits] <= '9') && s[digits] != '.') ++digits;
+  const std::string prefix = lower(s.substr(0, digits));
+  static constexpr std::array<std::string_view, 12> kPrefixes{
+      "", "nm", "nm_", "r", "r_", "spec_", "spectral_", "spectrum_", "wl", "wl_", "lambda_", "\xCE\xBB"};
+  if (std::find(kPrefixes.begin(), kPrefixes.end(), prefix) == kPrefixes.end()) return std::nullopt;
+  const ParsedNumber number = parse_finite_number(trim_blanks(s.substr(digits)));
+  if (!number.ok()) return std::nullopt;
+  return HeaderWavelength{number.value, prefix};
+}
+
+// Where the wavelengths of a samples-as-rows header are: its columns [first, last).
+struct WavelengthRun {
+  std::size_t first = 0, last = 0;
+};
+
+// The longest run of cells that read as increasing wavelengths with one prefix (from 100 nm
+// for a prefixed name, so that sample names such as TCS01 are not wavelengths).
+std::optional<WavelengthRun> wavelength_run(const Fields& header) {
+  WavelengthRun best;
+  for (std::size_t first = 0; first < header.size();) {
+    const auto start = header_wavelength(header[first]);
+    if (!start || (!start->prefix.empty() && start->wavelength_nm < 100.0)) {
+      ++first;
       continue;
     }
-    if (!have_header) {
-      separator = detect_separator(text);
-      const auto cells = split(text, separator);
-      header_line = line_number;
-      have_header = true;
-      if (!parse_finite_number(cells[0]).ok()) {  // a header row of names
-        if (cells.size() < 2)
-          throw ParseError(source, line_number, "expected a header 'wavelength_nm,<sample>...' with at least 2 columns");
-        for (std::size_t i = 1; i < cells.size(); ++i) {
-          if (cells[i].empty())
-            throw ParseError(source, line_number, "column " + std::to_string(i + 1) + " of the header has no name");
-          labels.emplace_back(cells[i]);
-        }
+    std::size_t last = first + 1;
+    double previous = start->wavelength_nm;
+    for (; last < header.size(); ++last) {
+      const auto next = header_wavelength(header[last]);
+      if (!next || next->prefix != start->prefix || !(next->wavelength_nm > previous)) break;
+      previous = next->wavelength_nm;
+    }
+    if (last - first > best.last - best.first) best = {first, last};
+    first = last;
+  }
+  if (best.last - best.first < 3) return std::nullopt;
+  return best;
+}
+
+// The column of a samples-as-rows header holding the sample names, among the label columns
+// [0, count): the first named as in the preference list, else the first.
+std::size_t name_column(const Fields& header, std::size_t count) {
+  for (std::string_view wanted : {"name", "sample_name", "samplename", "sample name", "sample", "label", "patch",
+                                  "patch_name", "id", "sample_id", "sampleid"})
+    for (std::size_t i = 0; i < count; ++i)
+      if (lower(header[i]) == wanted) return i;
+  return 0;
+}
+
+std::vector<std::string> copy_fields(const Fields& fields) { return {fields.begin(), fields.end()}; }
+
+std::string joined(const std::vector<std::string>& cells, std::string_view separator) {
+  std::string out;
+  for (const auto& cell : cells) out.append(out.empty() ? "" : separator).append(cell);
+  return out;
+}
+
+class SpectralCsvParser {
+ public:
+  SpectralCsvParser(std::string_view text, const std::string& source, SpectralCsvLayout layout)
+      : input_(without_utf8_bom(text)),
+        source_(source),
+        layout_(layout),
+        separator_(detect_separator(input_)),
+        reader_(input_, separator_) {
+    table_.source = source;
+  }
+
+  SpectralTable parse() {
+    find_header();
+    if (rows_layout_) read_samples_as_rows();
+    else read_samples_as_columns();
+    return finish();
+  }
+
+ private:
+  // A cell read as a number, with the decimal comma where the separator allows it.
+  ParsedNumber number(std::string_view cell) const {
+    const bool decimal_comma = separator_ != ',' && cell.find(',') != std::string_view::npos;
+    return parse_finite_number(cell, decimal_comma ? ',' : '.');
+  }
+
+  // The next record that is not blank or a comment; comments before the header are read as
+  // metadata. False at the end.
+  bool next_record() {
+    for (;;) {
+      std::string_view comment;
+      if (reader_.skip_blank_or_comment_line(comment)) {
+        if (!header_found_ && !comment.empty()) read_comment(comment);
         continue;
       }
-      // No header: columns are named by their number.
-      for (std::size_t i = 1; i < cells.size(); ++i) labels.push_back(std::to_string(i));
-      if (labels.empty()) throw ParseError(source, line_number, "expected at least 2 columns (wavelength_nm, value)");
+      if (!reader_.next_record(fields_, source_)) return false;
+      if (fields_.size() == 1 && fields_[0].empty()) continue;  // a line of blanks
+      return true;
     }
-    const auto cells = split(text, separator);
-    if (cells.size() != labels.size() + 1)
-      throw ParseError(source, line_number, "expected " + std::to_string(labels.size() + 1) + " columns (as in the header on line " +
-                                                std::to_string(header_line) + "), found " + std::to_string(cells.size()));
-    std::vector<double> values(labels.size());
-    for (std::size_t i = 0; i < cells.size(); ++i) {
-      const ParsedNumber parsed = parse_finite_number(cells[i]);
-      if (!parsed.ok()) {
-        const std::string column = i == 0 ? std::string("wavelength_nm") : "'" + labels[i - 1] + "'";
-        throw ParseError(source, line_number, "column " + column + ": " + number_problem_message(cells[i], parsed.problem));
+  }
+
+  void read_comment(std::string_view body) {
+    const std::size_t colon = body.find(':');
+    if (colon != std::string_view::npos && colon > 0 && body.substr(0, colon).find(' ') == std::string_view::npos)
+      table_.metadata[std::string(trim_blanks(body.substr(0, colon)))] = std::string(trim_blanks(body.substr(colon + 1)));
+  }
+
+  // The header is a row of wavelengths (samples as rows) or the last line of names before the
+  // first row that starts with a number (samples as columns); lines above it are metadata.
+  void find_header() {
+    struct Line {
+      std::vector<std::string> cells;
+      std::size_t line;
+    };
+    std::optional<Line> pending;  // the line of names that is the header if numbers follow
+    std::vector<Line> above;      // lines above the header
+    bool first_row_pending = false;
+    while (next_record()) {
+      const bool starts_with_number = number(fields_.front()).ok();
+      if (layout_ != SpectralCsvLayout::SamplesAsColumns && !names_wavelength_column(fields_.front())) {
+        const auto run = wavelength_run(fields_);
+        // A line that starts with a number is a header only if all of it is wavelengths from
+        // 100 nm (else it is a headerless row: wavelength, values).
+        if (run && (!starts_with_number || (run->first == 0 && run->last == fields_.size() &&
+                                            header_wavelength(fields_.front())->wavelength_nm >= 100.0))) {
+          if (pending) above.push_back(std::move(*pending));
+          pending.reset();
+          rows_layout_ = true;
+          run_ = *run;
+          header_cells_ = copy_fields(fields_);
+          header_line_ = reader_.record_line();
+          break;
+        }
       }
-      const double value = parsed.value;
-      if (i == 0) {
-        if (!wavelengths.empty() && !(value > wavelengths.back()))
-          throw ParseError(source, line_number, "wavelength " + std::string(cells[0]) + " nm " +
-                                                    (value == wavelengths.back() ? "repeats" : "decreases from") + " the previous row's " +
-                                                    std::to_string(wavelengths.back()) + " nm; expected strictly increasing wavelengths");
-        wavelengths.push_back(value);
+      if (starts_with_number) {
+        if (layout_ == SpectralCsvLayout::SamplesAsRows)
+          throw ParseError(source_, pending ? pending->line : reader_.record_line(),
+                           "expected a header of wavelengths for samples as rows (e.g. 'name,380,390,...'); "
+                           "without --layout rows the file is read as samples as columns");
+        if (pending) {
+          header_cells_ = std::move(pending->cells);
+          header_line_ = pending->line;
+          has_header_ = true;
+          pending.reset();
+        }
+        first_row_pending = true;
+        break;
+      }
+      if (pending) above.push_back(std::move(*pending));
+      pending = Line{copy_fields(fields_), reader_.record_line()};
+    }
+    header_found_ = true;
+    if (pending) {  // names, and no row of numbers after them
+      if (pending->cells.size() < 2)
+        throw ParseError(source_, pending->line,
+                         "expected a header 'wavelength_nm,<sample>...' (samples as columns) or 'name,380,390,...' "
+                         "(samples as rows) with at least 2 columns");
+      if (!above.empty())
+        throw ParseError(source_, above.front().line,
+                         "no line starts with a number; expected a header 'wavelength_nm,<sample>...' and rows "
+                         "'wavelength_nm,value...' (samples as columns), or a header of wavelengths 'name,380,390,...' "
+                         "and a row per sample (samples as rows)");
+      throw ParseError(source_, pending->line,
+                       "header but no data rows; expected rows 'wavelength_nm,value...' (or, for samples as rows, a "
+                       "header of wavelengths 'name,380,390,...')");
+    }
+    if (!rows_layout_ && !first_row_pending)
+      throw ParseError(source_, 0, "empty file; expected a header 'wavelength_nm,<sample>...' and rows of numbers");
+    if (!above.empty()) {
+      std::vector<std::string> shown;
+      for (const auto& line : above) {
+        if (line.cells.size() >= 2 && !line.cells[0].empty())
+          table_.metadata.emplace(line.cells[0], joined({line.cells.begin() + 1, line.cells.end()}, ", "));
+        if (shown.size() < 3) shown.push_back("'" + joined(line.cells, std::string(1, separator_)) + "'");
+      }
+      table_.notes.push_back(fmt::format(
+          "{}:{}: skipped {} line{} above the header on line {} ({}{}), kept as metadata; prefix metadata lines with "
+          "'#' to say so",
+          source_, above.front().line, above.size(), above.size() == 1 ? "" : "s", header_line_, joined(shown, ", "),
+          above.size() > shown.size() ? ", ..." : ""));
+    }
+    if (!rows_layout_) {
+      if (has_header_) {
+        if (header_cells_.size() < 2)
+          throw ParseError(source_, header_line_, "expected a header 'wavelength_nm,<sample>...' with at least 2 columns");
+        for (std::size_t i = 1; i < header_cells_.size(); ++i) {
+          if (header_cells_[i].empty())
+            throw ParseError(source_, header_line_, "column " + std::to_string(i + 1) + " of the header has no name");
+          labels_.push_back(header_cells_[i]);
+        }
       } else {
-        values[i - 1] = value;
+        for (std::size_t i = 1; i < fields_.size(); ++i) labels_.push_back(std::to_string(i));
+        if (labels_.empty())
+          throw ParseError(source_, reader_.record_line(), "expected at least 2 columns (wavelength_nm, value)");
       }
     }
-    if (rows.empty()) first_data_line = line_number;
-    rows.push_back(std::move(values));
   }
-  if (!have_header) throw ParseError(source, 0, "empty file; expected a header 'wavelength_nm,<sample>...' and rows of numbers");
-  if (rows.empty()) throw ParseError(source, header_line, "header but no data rows; expected rows 'wavelength_nm,value...'");
-  if (wavelengths.back() <= 20.0)
-    throw ParseError(source, first_data_line,
-                     "wavelengths " + format_number(wavelengths.front()) + " to " + format_number(wavelengths.back()) +
-                         " look like micrometres or metres; expected nanometres (e.g. 380-780)");
 
-  Eigen::MatrixXd values(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(labels.size()));
-  for (std::size_t r = 0; r < rows.size(); ++r)
-    for (std::size_t c = 0; c < labels.size(); ++c)
-      values(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = rows[r][c];
-
-  Interpolation interpolation = Interpolation::Auto;
-  Extrapolation extrapolation = Extrapolation::Constant;
-  try {
-    if (const auto v = table.metadata_value("interpolation")) interpolation = parse_interpolation(*v);
-    if (const auto v = table.metadata_value("extrapolation")) extrapolation = parse_extrapolation(*v);
-  } catch (const InvalidArgument& e) {
-    throw ParseError(source, 0, std::string("metadata: ") + e.what());
+  void check_increasing(double wavelength_nm, std::string_view cell, std::size_t line) {
+    if (!wavelengths_.empty() && !(wavelength_nm > wavelengths_.back()))
+      throw ParseError(source_, line,
+                       "wavelength " + std::string(cell) + " nm " +
+                           (wavelength_nm == wavelengths_.back() ? "repeats" : "decreases from") + " the previous " +
+                           (rows_layout_ ? "column's " : "row's ") + format_number(wavelengths_.back()) +
+                           " nm; expected strictly increasing wavelengths");
   }
-  std::string name = table.metadata_value("title").value_or(source);
-  table.distributions = MultiSpectralDistributions(std::move(wavelengths), std::move(values), std::move(labels),
-                                                   std::move(name), interpolation, extrapolation);
-  return table;
-}
+
+  // Samples as columns: the current record is the first data row.
+  void read_samples_as_columns() {
+    const std::size_t columns = labels_.size() + 1;
+    first_data_line_ = reader_.record_line();
+    // Room for as many rows as there are bytes for rows like the first (no copies as it grows).
+    const std::size_t row_bytes = std::max<std::size_t>(reader_.record_text().size(), 1);
+    values_.reserve(labels_.size() * (input_.size() / row_bytes + 1));
+    do {
+      const std::size_t line = reader_.record_line();
+      if (fields_.size() != columns)
+        throw ParseError(source_, line,
+                         "expected " + std::to_string(columns) + " columns (as in the " +
+                             (has_header_ ? "header on line " + std::to_string(header_line_)
+                                          : "first row, line " + std::to_string(first_data_line_)) +
+                             "), found " + std::to_string(fields_.size()));
+      for (std::size_t i = 0; i < columns; ++i) {
+        const ParsedNumber parsed = number(fields_[i]);
+        if (!parsed.ok()) {
+          const std::string column = i == 0 ? std::string("wavelength_nm") : "'" + labels_[i - 1] + "'";
+          throw ParseError(source_, line, "column " + column + ": " + number_problem_message(fields_[i], parsed.problem));
+        }
+        if (i == 0) {
+          check_increasing(parsed.value, fields_[0], line);
+          wavelengths_.push_back(parsed.value);
+        } else {
+          values_.push_back(parsed.value);
+        }
+      }
+    } while (next_record());
+  }
+
+  // Samples as rows: wavelengths from the header; each record a sample.
+  void read_samples_as_rows() {
+    for (std::size_t i = run_.first; i < run_.last; ++i) {
+      const double wavelength_nm = header_wavelength(header_cells_[i])->wavelength_nm;
+      check_increasing(wavelength_nm, header_cells_[i], header_line_);
+      wavelengths_.push_back(wavelength_nm);
+    }
+    first_data_line_ = header_line_;
+    const Fields header(header_cells_.begin(), header_cells_.end());
+    const std::size_t name_at = name_column(header, run_.first);
+    if (run_.last < header_cells_.size())
+      table_.notes.push_back(fmt::format("{}:{}: columns after the wavelengths ignored: {}", source_, header_line_,
+                                         joined({header_cells_.begin() + static_cast<std::ptrdiff_t>(run_.last),
+                                                 header_cells_.end()},
+                                                ", ")));
+    while (next_record()) {
+      const std::size_t line = reader_.record_line();
+      if (fields_.size() != header_cells_.size())
+        throw ParseError(source_, line,
+                         "expected " + std::to_string(header_cells_.size()) + " columns (as in the header on line " +
+                             std::to_string(header_line_) + "), found " + std::to_string(fields_.size()));
+      std::string name = run_.first > 0 ? std::string(fields_[name_at]) : std::string();
+      if (name.empty()) name = "line " + std::to_string(line);
+      for (std::size_t i = run_.first; i < run_.last; ++i) {
+        const ParsedNumber parsed = number(fields_[i]);
+        if (!parsed.ok())
+          throw ParseError(source_, line, "sample '" + name + "' at " + std::string(header_cells_[i]) + ": " +
+                                              number_problem_message(fields_[i], parsed.problem));
+        values_.push_back(parsed.value);
+      }
+      labels_.push_back(std::move(name));
+    }
+    if (labels_.empty())
+      throw ParseError(source_, header_line_,
+                       "header but no data rows; expected rows 'name,value...' below the header of wavelengths");
+  }
+
+  SpectralTable finish() {
+    if (wavelengths_.back() <= 20.0)
+      throw ParseError(source_, first_data_line_,
+                       "wavelengths " + format_number(wavelengths_.front()) + " to " + format_number(wavelengths_.back()) +
+                           " look like micrometres or metres; expected nanometres (e.g. 380-780)");
+    const auto rows = static_cast<Eigen::Index>(wavelengths_.size());
+    const auto columns = static_cast<Eigen::Index>(labels_.size());
+    // values_ holds the file's rows: wavelength-major for samples as columns, sample-major
+    // (one spectrum after the other, i.e. Eigen's column-major order) for samples as rows.
+    Eigen::MatrixXd values =
+        rows_layout_ ? Eigen::MatrixXd(Eigen::Map<const Eigen::MatrixXd>(values_.data(), rows, columns))
+                     : Eigen::MatrixXd(Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+                           values_.data(), rows, columns));
+    Interpolation interpolation = Interpolation::Auto;
+    Extrapolation extrapolation = Extrapolation::Constant;
+    try {
+      if (const auto v = table_.metadata_value("interpolation")) interpolation = parse_interpolation(*v);
+      if (const auto v = table_.metadata_value("extrapolation")) extrapolation = parse_extrapolation(*v);
+    } catch (const InvalidArgument& e) {
+      throw ParseError(source_, 0, std::string("metadata: ") + e.what());
+    }
+    std::string name = table_.metadata_value("title").value_or(source_);
+    table_.distributions = MultiSpectralDistributions(std::move(wavelengths_), std::move(values), std::move(labels_),
+                                                      std::move(name), interpolation, extrapolation);
+    return std::move(table_);
+  }
+
+  std::string_view input_;
+  const std::string& source_;
+  SpectralCsvLayout layout_;
+  char separator_;
+  DelimitedTextReader reader_;
+  Fields fields_;
+  SpectralTable table_;
+  bool header_found_ = false;
+  bool has_header_ = false;
+  bool rows_layout_ = false;
+  WavelengthRun run_;
+  std::vector<std::string> header_cells_;
+  std::size_t header_line_ = 0;
+  std::size_t first_data_line_ = 0;
+  std::vector<std::string> labels_;
+  std::vector<double> wavelengths_;
+  std::vector<double> values_;
+};
 
 }  // namespace
 
-SpectralTable read_spectral_csv(std::istream& input, const std::string& source) {
-  std::ostringstream contents;
-  contents << input.rdbuf();
-  if (input.bad()) throw ParseError(source, 0, "read error");
-  return parse_spectral_csv(contents.view(), source);
+SpectralCsvLayout parse_spectral_csv_layout(std::string_view name) {
+  if (name == "auto") return SpectralCsvLayout::Auto;
+  if (name == "columns") return SpectralCsvLayout::SamplesAsColumns;
+  if (name == "rows") return SpectralCsvLayout::SamplesAsRows;
+  throw InvalidArgument("unknown layout '" + std::string(name) + "'; expected auto, columns or rows");
 }
 
-SpectralTable read_spectral_csv_text(std::string_view text, const std::string& source_name) {
-  return parse_spectral_csv(text, source_name);
+SpectralTable read_spectral_csv_text(std::string_view text, const std::string& source_name, SpectralCsvLayout layout) {
+  return SpectralCsvParser(text, source_name, layout).parse();
 }
 
-SpectralTable read_spectral_csv_file(const std::string& path) { return parse_spectral_csv(read_text_file(path), path); }
+SpectralTable read_spectral_csv_file(const std::string& path, SpectralCsvLayout layout) {
+  return read_spectral_csv_text(read_text_file(path), path, layout);
+}
 
 }  // namespace specshade

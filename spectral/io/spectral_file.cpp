@@ -6,6 +6,7 @@
 
 #include "spectral/io/cgats_reader.hpp"
 #include "spectral/io/csv_reader.hpp"
+#include "spectral/io/cxf_reader.hpp"
 #include "spectral/io/text_input.hpp"
 
 namespace specshade {
@@ -55,15 +56,21 @@ SpectralFileFormat detect_spectral_file_format(std::string_view path, std::strin
   if (ext == ".csv") return SpectralFileFormat::Csv;
   for (const char* cgats : {".sp", ".ti1", ".ti2", ".ti3", ".cgats", ".cgt"})
     if (ext == cgats) return SpectralFileFormat::Cgats;
+  if (ext == ".cxf" || has_cxf_root_element(text)) return SpectralFileFormat::Cxf;
   return looks_like_cgats(text) ? SpectralFileFormat::Cgats : SpectralFileFormat::Csv;
 }
 
-SpectralTable read_spectral_text(std::string_view text, const std::string& source_name) {
-  if (detect_spectral_file_format(source_name, text) == SpectralFileFormat::Cgats)
-    return read_cgats_text(text, source_name);
-  return read_spectral_csv_text(text, source_name);
+SpectralTable read_spectral_text(std::string_view text, const std::string& source_name, SpectralCsvLayout csv_layout) {
+  switch (detect_spectral_file_format(source_name, text)) {
+    case SpectralFileFormat::Cgats: return read_cgats_text(text, source_name);
+    case SpectralFileFormat::Cxf: return read_cxf_text(text, source_name);
+    case SpectralFileFormat::Csv: break;
+  }
+  return read_spectral_csv_text(text, source_name, csv_layout);
 }
 
-SpectralTable read_spectral_file(const std::string& path) { return read_spectral_text(read_text_file(path), path); }
+SpectralTable read_spectral_file(const std::string& path, SpectralCsvLayout csv_layout) {
+  return read_spectral_text(read_text_file(path), path, csv_layout);
+}
 
 }  // namespace specshade

@@ -74,7 +74,7 @@ bool is_non_finite_spelling(std::string_view token) {
          is_nan_with_payload(token);
 }
 
-ParsedNumber parse_finite_number(std::string_view token) {
+ParsedNumber parse_finite_number(std::string_view token, char decimal_mark) {
   const auto problem = [](NumberProblem p) { return ParsedNumber{0.0, p}; };
   std::string_view number = token;
   // std::from_chars and fast_float take '-' only; one '+' is taken here.
@@ -85,7 +85,8 @@ ParsedNumber parse_finite_number(std::string_view token) {
   if (number.empty()) return problem(NumberProblem::NotANumber);
   double value = 0;
   const char* const end = number.data() + number.size();
-  const auto [stop, error] = fast_float::from_chars(number.data(), end, value);
+  const auto [stop, error] = fast_float::from_chars_advanced(
+      number.data(), end, value, fast_float::parse_options(fast_float::chars_format::general, decimal_mark));
   if (error != std::errc() || stop != end)  // "1.#inf" stops after "1."
     return problem(is_non_finite_spelling(token) ? NumberProblem::NonFiniteSpelling : NumberProblem::NotANumber);
   // fast_float reads nan and inf, and an overflow as infinity.

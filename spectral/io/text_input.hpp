@@ -3,7 +3,7 @@
 // whole file, the UTF-8 byte order mark, and numbers.
 //
 // Numbers. A token is a number when all of it is
-//     [+ or -] digits [. digits] [(e or E) [+ or -] digits]
+//     [+ or -] digits [. digits] [(e or E) [+ or -] digits]      (. is the decimal mark)
 // with digits before or after the point (".5" and "5." are numbers, "." is not), as
 // std::from_chars reads it in chars_format::general, plus one optional leading '+'. Nothing
 // else: no whitespace, no second sign ("+-1"), no hexadecimal, no digit separators. The value
@@ -51,8 +51,9 @@ struct ParsedNumber {
   bool ok() const { return problem == NumberProblem::None; }
 };
 
-// token read as a finite number, or why it is not one.
-ParsedNumber parse_finite_number(std::string_view token);
+// token read as a finite number, or why it is not one. decimal_mark is '.' or, for the files
+// of locales that write 0,5 (read where the separator is not ','), ','.
+ParsedNumber parse_finite_number(std::string_view token, char decimal_mark = '.');
 
 // What the readers say of a token that is not a finite number, after their "where: ":
 //   NotANumber         expected a number, found 'n/a'

@@ -1,0 +1,243 @@
+// `specshade plot FILE... -o OUT.svg|OUT.html [--chromaticity[=xy|uv|both]] [--illuminant NAME]
+// [--emissive]`: the spectra of the samples (reflectance factors, or relative spectral power
+// with --emissive, each light scaled to peak 1) with a legend of their names and, with
+// --chromaticity, the CIE 1931 xy and / or CIE 1976 u'v' diagram (report/chromaticity_diagram.hpp)
+// with the samples' chromaticities: reflectances under --illuminant, lights their own, CIE 1931
+// 2° observer, 360-830 nm at 1 nm by summation (CIE 015:2018 §7). An .svg holds the panels in
+// one image; an .html page holds them and a table of x, y, u', v' (and CCT, Duv of lights).
+// PNG is refused: nothing in specshade rasterises SVG.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <memory>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "cli/output_paths.hpp"
+#include "cli/spectral_inputs.hpp"
+#include "image/atomic_write.hpp"
+#include "report/chromaticity_diagram.hpp"
+#include "report/html_report.hpp"
+#include "report/svg_plot.hpp"
+#include "spectral/colour/cct.hpp"
+#include "spectral/colour/colour_models.hpp"
+#include "spectral/errors.hpp"
+#include "spectral/tristimulus.hpp"
+
+namespace specshade::cli {
+
+namespace {
+
+struct PlotCommandOptions {
+  std::vector<std::string> files;
+  std::string output;
+  std::string chromaticity;  // empty: no diagram; xy, uv or both
+  std::string illuminant = "D65";
+  std::string illuminant_column;
+  bool emissive = false;
+};
+
+// matplotlib's tab10, as svg_plot picks it, with a line style per round of ten colours so
+// that up to 40 spectra are told apart in the legend.
+constexpr const char* kPlotColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
+                                        "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
+constexpr const char* kPlotDashes[] = {"", "6 3", "2 2", "9 3 2 3"};
+constexpr std::size_t kPlotLegendMax = 60;  // more samples: no legend (it would be taller than the image limit)
+
+std::string plot_colour(std::size_t k) { return kPlotColours[k % 10]; }
+
+std::string plot_extension(const std::string& path) {
+  std::string e = std::filesystem::path(path).extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return e;
+}
+
+CLI::Validator plot_output_name() {
+  return CLI::Validator(
+      [](std::string& path) -> std::string {
+        if (std::filesystem::is_directory(path)) return {};  // refused by check_output_file, with its message
+        const std::string e = plot_extension(path);
+        if (e == ".svg" || e == ".html" || e == ".htm") return {};
+        if (e == ".png")
+          return "PNG output is not supported (specshade does not rasterise SVG): write OUT.svg or OUT.html, got " +
+                 path;
+        return "expected OUT.svg or OUT.html, got " + path;
+      },
+      "");
+}
+
+std::string plot_sources_text(const std::vector<std::string>& files) {
+  std::string text;
+  for (const auto& f : files) text += (text.empty() ? "" : ", ") + std::filesystem::path(f).filename().string();
+  return text;
+}
+
+std::string plot_spectra_svg(const MultiSpectralDistributions& samples, const std::vector<std::string>& labels,
+                             bool emissive) {
+  SvgAxes axes;
+  axes.title = emissive ? "Relative spectral power distributions" : "Spectral reflectance";
+  axes.x_label = "wavelength (nm)";
+  axes.y_label = emissive ? "relative spectral power (peak = 1)" : "reflectance factor";
+  const std::size_t n = samples.channel_count();
+  axes.legend = n <= kPlotLegendMax;
+  axes.width = 640;
+  axes.height = axes.legend ? std::max(420, 110 + 18 * static_cast<int>(n)) : 420;
+  // Colour k % 10 and, per round of ten, the next dash pattern.
+  for (const char* dash : kPlotDashes) axes.series_dashes.insert(axes.series_dashes.end(), 10, dash);
+  axes.series_width = 1.6;
+  std::vector<SvgSeries> series;
+  double lo = 0.0, hi = 1.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    SvgSeries s;
+    s.name = labels[k];
+    s.colour = plot_colour(k);
+    s.x = samples.wavelengths_nm();
+    const Eigen::VectorXd column = samples.values().col(static_cast<Eigen::Index>(k));
+    s.y.assign(column.data(), column.data() + column.size());
+    if (emissive) {
+      const double peak = column.maxCoeff();
+      if (peak > 0.0)
+        for (double& v : s.y) v /= peak;
+    }
+    for (double v : s.y) lo = std::min(lo, v), hi = std::max(hi, v);
+    series.push_back(std::move(s));
+  }
+  axes.y_range = SvgRange{std::floor(lo * 10.0) / 10.0, std::ceil(hi * 10.0 - 1e-9) / 10.0};
+  // The measured range, not widened to round numbers: the curves span the plot.
+  const auto& wavelengths = samples.wavelengths_nm();
+  if (wavelengths.size() >= 2) axes.x_range = SvgRange{wavelengths.front(), wavelengths.back()};
+  return svg_line_plot(series, axes);
+}
+
+// Legend names: load_samples prefixes labels with their source ("DIR/F5.sp:1") when there
+// are several; the file name alone says as much here, and a file's only sample is its name.
+std::vector<std::string> plot_labels(const MultiSpectralDistributions& samples, const std::vector<std::string>& sources) {
+  std::vector<std::string> labels = samples.labels();
+  if (sources.size() < 2) return labels;
+  for (const std::string& source : sources) {
+    const std::string prefix = source + ":";
+    const std::string name = std::filesystem::path(source).filename().string();
+    const auto from_source = [&](const std::string& label) { return label.rfind(prefix, 0) == 0; };
+    const auto count = std::count_if(labels.begin(), labels.end(), from_source);
+    for (std::string& label : labels)
+      if (from_source(label)) label = count == 1 ? name : name + ":" + label.substr(prefix.size());
+  }
+  return labels;
+}
+
+struct PlotChromaticity {
+  std::string label;
+  Eigen::Vector2d xy;
+  std::string colour;
+};
+
+}  // namespace
+
+Command add_plot_command(CLI::App& app) {
+  auto o = std::make_shared<PlotCommandOptions>();
+  auto* sub = app.add_subcommand("plot", "Plot spectra and, with --chromaticity, CIE chromaticity diagrams (SVG or HTML)");
+  std::string builtin;
+  for (const auto& name : builtin_sample_set_names()) builtin += (builtin.empty() ? "" : ", ") + name;
+  sub->add_option("FILE", o->files, "Spectral files (CSV, CGATS .sp/.ti3, CxF) or built-in sets: " + builtin)->required();
+  sub->add_option("-o,--output", o->output,
+                  "OUT.svg (the panels in one image) or OUT.html (the panels and a table of chromaticities)")
+      ->required()
+      ->check(plot_output_name());
+  sub->add_flag("--chromaticity{xy}", o->chromaticity,
+                "Add chromaticity diagrams: --chromaticity or --chromaticity=xy (CIE 1931 x, y), --chromaticity=uv "
+                "(CIE 1976 u', v') or --chromaticity=both (with '=': a separate word is read as a FILE)")
+      ->check(CLI::IsMember({"xy", "uv", "both"}));
+  auto* illuminant =
+      sub->add_option("--illuminant", o->illuminant,
+                      "Reflectances: the illuminant of their chromaticities (A, C, D50, D65, F1..F12, D<kelvin>, "
+                      "BB<kelvin>, ... or a file)")
+          ->capture_default_str();
+  sub->add_option("--illuminant-column", o->illuminant_column, "Column of an illuminant file with several");
+  sub->add_flag("--emissive", o->emissive, "Samples are light sources: relative spectral power, their own chromaticity");
+  return {sub, [o, illuminant](std::ostream& out, std::ostream& err) {
+            check_output_file("-o", o->output);
+            if (!o->chromaticity.empty())
+              for (const std::string& file : o->files)
+                if ((file == "xy" || file == "uv" || file == "both") && !std::filesystem::exists(file))
+                  throw InvalidArgument("'" + file + "' was read as a FILE: write --chromaticity=" + file);
+            if (o->emissive && illuminant->count() > 0)
+              throw InvalidArgument("--illuminant applies to reflectances, not to light sources (--emissive)");
+            InputDiagnostics diagnostics;
+            std::optional<SpectralDistribution> light;
+            if (!o->emissive) light = load_illuminant(o->illuminant, o->illuminant_column, &diagnostics);
+            SampleReading reading;
+            reading.reflectances = !o->emissive;
+            const MultiSpectralDistributions samples = load_samples(o->files, reading, diagnostics);
+            const std::vector<std::string> labels = plot_labels(samples, o->files);
+            print_diagnostics(err, diagnostics);
+            if (samples.channel_count() > kPlotLegendMax)
+              err << "specshade plot: " << samples.channel_count() << " samples: the spectra are drawn without a legend\n";
+
+            // CIE 1931 2°, 360-830 nm at 1 nm: the CMFs' own table (CIE 015:2018 §7.1, summation).
+            const SpectralShape shape{360.0, 830.0, 1.0};
+            const TristimulusWeights weights = tristimulus_weights(
+                Observer::CIE1931_2deg, light ? &*light : nullptr, TristimulusMethod::Integration, shape);
+            const Eigen::Matrix3Xd XYZ = msds_to_XYZ(samples, weights);
+            std::vector<PlotChromaticity> points;
+            for (std::size_t k = 0; k < samples.channel_count(); ++k)
+              points.push_back({labels[k], XYZ_to_xy(XYZ.col(static_cast<Eigen::Index>(k))), plot_colour(k)});
+            std::optional<ChromaticitySample> white;
+            const std::string illuminant_name = std::filesystem::exists(o->illuminant)
+                                                    ? std::filesystem::path(o->illuminant).stem().string()
+                                                    : o->illuminant;
+            if (light) {
+              white = ChromaticitySample{illuminant_name + " (white)",
+                                         XYZ_to_xy(sd_to_XYZ(SpectralDistribution::constant(1.0, shape), weights)),
+                                         "#000000"};
+            }
+
+            std::vector<std::string> panels{plot_spectra_svg(samples, labels, o->emissive)};
+            std::vector<ChromaticityDiagram> diagrams;
+            if (o->chromaticity == "xy" || o->chromaticity == "both") diagrams.push_back(ChromaticityDiagram::CIE1931_xy);
+            if (o->chromaticity == "uv" || o->chromaticity == "both") diagrams.push_back(ChromaticityDiagram::CIE1976_uv);
+            std::vector<ChromaticitySample> diagram_samples;
+            for (const auto& p : points) diagram_samples.push_back({p.label, p.xy, p.colour});
+            ChromaticityDiagramStyle style;
+            style.white = white;
+            for (ChromaticityDiagram d : diagrams) panels.push_back(svg_chromaticity_diagram(diagram_samples, d, style));
+
+            const std::string extension = plot_extension(o->output);
+            if (extension == ".svg") {
+              write_file_atomically(o->output, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" +
+                                                   (panels.size() == 1 ? panels.front() : svg_grid(panels, 2)));
+            } else {
+              HtmlReport report("specshade plot: " + plot_sources_text(o->files));
+              report.add_paragraph(
+                  o->emissive ? std::string("Light sources: relative spectral power (each scaled to its peak) and their "
+                                            "chromaticities, CIE 1931 2° observer, 360–830 nm at 1 nm.")
+                              : "Reflectances: spectral reflectance factors and their chromaticities under " +
+                                    illuminant_name +
+                                    ", CIE 1931 2° observer, 360–830 nm at 1 nm.");
+              for (const auto& panel : panels) report.add_svg(panel);
+              std::vector<std::string> header{"sample", "x", "y", "u′", "v′"};
+              if (o->emissive) header.insert(header.end(), {"CCT (K)", "Duv"});
+              std::vector<std::vector<std::string>> rows;
+              std::vector<PlotChromaticity> table = points;
+              if (white) table.push_back({white->label, white->xy, {}});
+              for (const auto& p : table) {
+                const Eigen::Vector2d uv = xy_to_Luv_uv(p.xy);
+                std::vector<std::string> row{p.label, fmt::format("{:.4f}", p.xy.x()), fmt::format("{:.4f}", p.xy.y()),
+                                             fmt::format("{:.4f}", uv.x()), fmt::format("{:.4f}", uv.y())};
+                if (o->emissive) {
+                  const CorrelatedColourTemperature cct = xy_to_CCT(p.xy);
+                  row.push_back(fmt::format("{:.0f}", cct.cct_kelvin));
+                  row.push_back(fmt::format("{:.4f}", cct.Duv));
+                }
+                rows.push_back(std::move(row));
+              }
+              report.add_heading("Chromaticities");
+              report.add_table(std::move(header), std::move(rows));
+              report.write(o->output);
+            }
+            out << o->output << "\n";
+          }};
+}
+
+}  // namespace specshade::cli
