@@ -1,6 +1,7 @@
 // `specshade colour`: colours of measured spectra (XYZ, xy, L*a*b*, linear RGB).
 #include <fmt/format.h>
 
+#include <cmath>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -11,6 +12,7 @@
 #include "cli/output_paths.hpp"
 #include "cli/spectral_inputs.hpp"
 #include "spectral/errors.hpp"
+#include "spectral/io/cgats_writer.hpp"
 #include "spectral/sample_colours.hpp"
 
 namespace specshade::cli {
@@ -44,6 +46,31 @@ std::string to_csv(const std::vector<ColoursUnder>& results, const std::string& 
                          csv_number(c.RGB.x()), csv_number(c.RGB.y()), csv_number(c.RGB.z()), c.out_of_gamut ? 1 : 0);
     }
   return out;
+}
+
+// The samples' spectra as ArgyllCMS writes a .ti3 (spec2cie's layout), with XYZ_X ... LAB_B
+// and the linear RGB appended, so that Argyll's tools read them. One illuminant.
+std::string to_cgats(const MultiSpectralDistributions& samples, const ColoursUnder& under, const ColourSettings& s) {
+  SpectralCgatsOptions options;
+  options.descriptor = "specshade colour: " + under.illuminant + ", " + to_string(s.observer) + ", " + to_string(s.method);
+  options.keywords = {{"DEVICE_CLASS", "OUTPUT"}, {"INSTRUMENT_TYPE_SPECTRAL", "YES"}};
+  const auto field = [&](const std::string& name, auto value_of) {
+    CgatsComputedField f{name, {}};
+    for (const auto& c : under.colours) f.values.push_back(value_of(c));
+    options.computed_fields.push_back(std::move(f));
+  };
+  field("XYZ_X", [](const SampleColour& c) { return c.XYZ.x(); });
+  field("XYZ_Y", [](const SampleColour& c) { return c.XYZ.y(); });
+  field("XYZ_Z", [](const SampleColour& c) { return c.XYZ.z(); });
+  field("LAB_L", [](const SampleColour& c) { return c.Lab.x(); });
+  field("LAB_A", [](const SampleColour& c) { return c.Lab.y(); });
+  field("LAB_B", [](const SampleColour& c) { return c.Lab.z(); });
+  field("RGB_R", [](const SampleColour& c) { return c.RGB.x(); });
+  field("RGB_G", [](const SampleColour& c) { return c.RGB.y(); });
+  field("RGB_B", [](const SampleColour& c) { return c.RGB.z(); });
+  const auto grid = samples.shape() ? samples : samples.aligned({std::ceil(samples.wavelengths_nm().front()),
+                                                                  std::floor(samples.wavelengths_nm().back()), 1.0});
+  return cgats_text(spectral_cgats_table(grid, options));
 }
 
 std::string to_json(const std::vector<ColoursUnder>& results, const ColourSettings& s) {
@@ -82,7 +109,9 @@ Command add_colour_command(CLI::App& app) {
   auto* sub = app.add_subcommand("colour", "Colours (XYZ, xy, L*a*b*, linear RGB) of measured spectra");
   sub->alias("color");
   add_colour_options(*sub, o->colour);
-  sub->add_option("--format", o->format, "csv or json")->check(CLI::IsMember({"csv", "json"}))->capture_default_str();
+  sub->add_option("--format", o->format, "csv, json or cgats (the spectra with XYZ_X ... LAB_B appended, as ArgyllCMS spec2cie)")
+      ->check(CLI::IsMember({"csv", "json", "cgats"}))
+      ->capture_default_str();
   sub->add_option("-o,--output", o->output, "Write to this file (atomically; '-' or none: standard output)");
   sub->add_option("FILE", o->files,
                   "Spectral files (CSV in either layout, CGATS .sp/.ti3, CxF3), '-' for standard input, or a built-in "
@@ -103,8 +132,11 @@ Command add_colour_command(CLI::App& app) {
             std::vector<ColoursUnder> results;
             for (std::size_t i = 0; i < lights.size(); ++i)
               results.push_back({lights[i].name, calculators[i].white_XYZ(), calculators[i].colours(samples)});
-            const std::string text = o->format == "json" ? to_json(results, settings)
-                                                         : to_csv(results, settings_comment_lines(o->colour, settings));
+            if (o->format == "cgats" && results.size() != 1)
+              throw InvalidArgument("--format cgats: one illuminant per file (a CGATS table has one XYZ_X column)");
+            const std::string text = o->format == "json"    ? to_json(results, settings)
+                                     : o->format == "cgats" ? to_cgats(samples, results.front(), settings)
+                                                            : to_csv(results, settings_comment_lines(o->colour, settings));
             write_text_output(o->output, text, out);
           }};
 }

@@ -51,6 +51,7 @@ void add_colour_options(CLI::App& sub, ColourOptions& o, const std::string& meth
                  "A, C, D50, D55, D65, D75, E, F1..F12 (or FL1..FL12), FL3.1..FL3.15, LED-B1.., D<kelvin>, BB<kelvin>, "
                  "or a file; several separated by commas give a row per sample and illuminant")
       ->delimiter(',')
+      ->allow_extra_args(false)  // one word per --illuminant: the files follow
       ->capture_default_str();
   sub.add_option("--illuminant-column", o.illuminant_column, "Column of an illuminant file with several");
   sub.add_option("--observer", o.observer, "cie1931-2 (also 2, 1931_2) or cie1964-10 (also 10, 1964_10)")

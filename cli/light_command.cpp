@@ -2,6 +2,7 @@
 // light sources (spectral power distributions).
 #include <fmt/format.h>
 
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -41,6 +42,7 @@ struct LightSource {
 struct LightMetrics {
   std::string sample;
   Eigen::Vector3d XYZ;
+  double XYZ_interval_nm;
   Eigen::Vector2d xy, uv_prime;
   ColourRenderingIndex cri;
   ColourFidelityIndex cfi;
@@ -64,24 +66,41 @@ std::vector<LightSource> light_sources(const LightOptions& o, InputDiagnostics& 
   return sources;
 }
 
-// XYZ by summation at the CMFs' 1 nm over the SPD's own range (zero outside it: no light is
-// invented beyond the data), times K_m; or scaled to Y = 100 for a relative SPD.
-Eigen::Vector3d light_XYZ(const LightSource& source) {
+// XYZ by summation, times K_m (or scaled to Y = 100 for a relative SPD): at the data's own
+// wavelengths when they are uniform at 1 or 5 nm (CIE 015's tabulated sums, e.g. its F-series
+// chromaticities at 5 nm), otherwise at the CMFs' 1 nm over the data's range after the SPD's
+// own interpolation. Nothing outside the data's range: no light is invented beyond it.
+struct LightXYZ {
+  Eigen::Vector3d XYZ;
+  double interval_nm;
+};
+
+LightXYZ light_XYZ(const LightSource& source) {
   const auto& cmfs = cmfs_XYZ(Observer::CIE1931_2deg);
-  const auto& wavelengths = cmfs.wavelengths_nm();
+  const auto& cmf_nm = cmfs.wavelengths_nm();
+  const auto shape = source.spd.shape();
+  const bool own_grid = shape && (shape->interval_nm == 1.0 || shape->interval_nm == 5.0) &&
+                        shape->start_nm >= cmf_nm.front() && shape->end_nm <= cmf_nm.back() &&
+                        shape->start_nm == std::floor(shape->start_nm);
+  const double interval_nm = own_grid ? shape->interval_nm : 1.0;
   const double first = source.spd.wavelengths_nm().front(), last = source.spd.wavelengths_nm().back();
   Eigen::Vector3d XYZ = Eigen::Vector3d::Zero();
-  for (std::size_t i = 0; i < wavelengths.size(); ++i) {
-    if (wavelengths[i] < first || wavelengths[i] > last) continue;
-    XYZ += source.spd(wavelengths[i]) * cmfs.values().row(static_cast<Eigen::Index>(i)).transpose() * 1.0;  // Δλ = 1 nm
+  for (std::size_t i = 0; i < cmf_nm.size(); ++i) {
+    const double nm = cmf_nm[i];
+    if (nm < first || nm > last) continue;
+    if (own_grid && std::fmod(nm - first, interval_nm) != 0.0) continue;
+    XYZ += source.spd(nm) * cmfs.values().row(static_cast<Eigen::Index>(i)).transpose() * interval_nm;
   }
   if (!(XYZ.y() > 0))
     throw InvalidArgument(source.name + ": no luminous power (Y = 0); expected a spectral power distribution");
-  return source.relative ? Eigen::Vector3d(XYZ * (100.0 / XYZ.y())) : Eigen::Vector3d(XYZ * kMaximumLuminousEfficacy_lm_per_W);
+  XYZ *= source.relative ? 100.0 / XYZ.y() : kMaximumLuminousEfficacy_lm_per_W;
+  return {XYZ, interval_nm};
 }
 
 LightMetrics metrics(const LightSource& source) {
-  LightMetrics m{source.name, light_XYZ(source), {}, {}, colour_rendering_index(source.spd), colour_fidelity_index(source.spd)};
+  const LightXYZ XYZ = light_XYZ(source);
+  LightMetrics m{source.name, XYZ.XYZ, XYZ.interval_nm, {}, {}, colour_rendering_index(source.spd),
+                 colour_fidelity_index(source.spd)};
   m.xy = XYZ_to_xy(m.XYZ);
   m.uv_prime = XYZ_to_Luv_uv(m.XYZ);
   return m;
@@ -95,7 +114,8 @@ std::string Y_unit(const LightOptions& o) {
 
 std::string light_csv(const std::vector<LightMetrics>& rows, const LightOptions& o) {
   std::string out = fmt::format(
-      "# units: {}; named illuminants relative, Y = 100\n# XYZ: CIE 1931 2 deg, 1 nm summation, K_m = 683.002 lm/W\n"
+      "# units: {}; named illuminants relative, Y = 100\n# XYZ: CIE 1931 2 deg, K_m = 683.002 lm/W, summed at the "
+      "data's own 1 or 5 nm, else at 1 nm (XYZ_interval_nm)\n"
       "# CCT_K, Duv: nearest Planckian point in CIE 1960 uv (CIE 015:2018), Duv signed as ANSI C78.377\n",
       Y_unit(o));
   if (!rows.empty())
@@ -103,14 +123,14 @@ std::string light_csv(const std::vector<LightMetrics>& rows, const LightOptions&
            "\n";
   out += "sample,X,Y,Z,x,y,u_prime,v_prime,CCT_K,Duv,CRI_Ra";
   for (int i = 1; i <= 14; ++i) out += fmt::format(",CRI_R{}", i);
-  out += ",CFI_Rf,TM30_Rf,TM30_Rg,CRI_reference,CFI_reference\n";
+  out += ",CFI_Rf,TM30_Rf,TM30_Rg,CRI_reference,CFI_reference,XYZ_interval_nm\n";
   for (const auto& m : rows) {
     out += fmt::format("{},{},{},{},{},{},{},{},{},{},{}", csv_field(m.sample), csv_number(m.XYZ.x()), csv_number(m.XYZ.y()),
                        csv_number(m.XYZ.z()), csv_number(m.xy.x()), csv_number(m.xy.y()), csv_number(m.uv_prime.x()),
                        csv_number(m.uv_prime.y()), csv_number(m.cri.CCT_K), csv_number(m.cri.Duv), csv_number(m.cri.Ra));
     for (const double R : m.cri.R) out += "," + csv_number(R);
-    out += fmt::format(",{},{},{},{},{}\n", csv_number(m.cfi.R_f), csv_number(m.cfi.R_f), csv_number(m.cfi.R_g),
-                       csv_field(m.cri.reference), csv_field(m.cfi.reference));
+    out += fmt::format(",{},{},{},{},{},{:g}\n", csv_number(m.cfi.R_f), csv_number(m.cfi.R_f), csv_number(m.cfi.R_g),
+                       csv_field(m.cri.reference), csv_field(m.cfi.reference), m.XYZ_interval_nm);
   }
   return out;
 }
@@ -123,6 +143,7 @@ std::string light_json(const std::vector<LightMetrics>& rows, const LightOptions
                        {"X", m.XYZ.x()},
                        {"Y", m.XYZ.y()},
                        {"Z", m.XYZ.z()},
+                       {"XYZ_interval_nm", m.XYZ_interval_nm},
                        {"x", m.xy.x()},
                        {"y", m.xy.y()},
                        {"u_prime", m.uv_prime.x()},

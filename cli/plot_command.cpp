@@ -4,8 +4,8 @@
 // --chromaticity, the CIE 1931 xy and / or CIE 1976 u'v' diagram (report/chromaticity_diagram.hpp)
 // with the samples' chromaticities: reflectances under --illuminant, lights their own, CIE 1931
 // 2° observer, 360-830 nm at 1 nm by summation (CIE 015:2018 §7). An .svg holds the panels in
-// one image; an .html page holds them and a table of x, y, u', v' (and CCT, Duv of lights).
-// PNG is refused: nothing in specshade rasterises SVG.
+// one image, a .png the same image rasterised (report/svg_raster.hpp) at twice its size; an
+// .html page holds them and a table of x, y, u', v' (and CCT, Duv of lights).
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -20,6 +20,7 @@
 #include "image/atomic_write.hpp"
 #include "report/chromaticity_diagram.hpp"
 #include "report/html_report.hpp"
+#include "report/svg_raster.hpp"
 #include "report/svg_plot.hpp"
 #include "spectral/colour/cct.hpp"
 #include "spectral/colour/colour_models.hpp"
@@ -59,11 +60,8 @@ CLI::Validator plot_output_name() {
       [](std::string& path) -> std::string {
         if (std::filesystem::is_directory(path)) return {};  // refused by check_output_file, with its message
         const std::string e = plot_extension(path);
-        if (e == ".svg" || e == ".html" || e == ".htm") return {};
-        if (e == ".png")
-          return "PNG output is not supported (specshade does not rasterise SVG): write OUT.svg or OUT.html, got " +
-                 path;
-        return "expected OUT.svg or OUT.html, got " + path;
+        if (e == ".svg" || e == ".html" || e == ".htm" || e == ".png") return {};
+        return "expected OUT.svg, OUT.png or OUT.html, got " + path;
       },
       "");
 }
@@ -142,7 +140,8 @@ Command add_plot_command(CLI::App& app) {
   for (const auto& name : builtin_sample_set_names()) builtin += (builtin.empty() ? "" : ", ") + name;
   sub->add_option("FILE", o->files, "Spectral files (CSV, CGATS .sp/.ti3, CxF) or built-in sets: " + builtin)->required();
   sub->add_option("-o,--output", o->output,
-                  "OUT.svg (the panels in one image) or OUT.html (the panels and a table of chromaticities)")
+                  "OUT.svg (the panels in one image), OUT.png (that image rasterised at twice its size) or OUT.html "
+                  "(the panels and a table of chromaticities)")
       ->required()
       ->check(plot_output_name());
   sub->add_flag("--chromaticity{xy}", o->chromaticity,
@@ -204,9 +203,12 @@ Command add_plot_command(CLI::App& app) {
             for (ChromaticityDiagram d : diagrams) panels.push_back(svg_chromaticity_diagram(diagram_samples, d, style));
 
             const std::string extension = plot_extension(o->output);
+            const std::string image = panels.size() == 1 ? panels.front() : svg_grid(panels, 2);
             if (extension == ".svg") {
-              write_file_atomically(o->output, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" +
-                                                   (panels.size() == 1 ? panels.front() : svg_grid(panels, 2)));
+              write_file_atomically(o->output, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" + image);
+            } else if (extension == ".png") {
+              const std::vector<std::uint8_t> png = display_image_png(rasterise_svg_plot(image, 2));
+              write_file_atomically(o->output, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
             } else {
               HtmlReport report("specshade plot: " + plot_sources_text(o->files));
               report.add_paragraph(

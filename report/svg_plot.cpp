@@ -439,7 +439,8 @@ std::string place_labels(const std::vector<const SvgPoint*>& points, const std::
   }
   const double W = chart.plot_width(), H = chart.plot_height();
   std::string out;
-  for (const SvgPoint* p : points) {
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const SvgPoint* p = points[i];
     if (p->label.empty()) continue;
     const double x = clamp_px(chart.px(p->x)), y = clamp_px(chart.py(p->y));
     const double w = 6.6 * static_cast<double>(p->label.size()), h = 13.0;
@@ -464,10 +465,14 @@ std::string place_labels(const std::vector<const SvgPoint*>& points, const std::
       if (best_cost <= reach) break;  // a free place at this distance
     }
     taken.push_back(best);
-    if (best_reach > 0.0) {  // set apart from its point: a leader line to the box's nearest edge
+    if (best_reach > 0.0) {  // set apart from its point: a leader line from the dot's edge to the box's nearest edge
       const double lx = std::clamp(x, best.x0, best.x1), ly = std::clamp(y, best.y0, best.y1);
-      out += "<line x1=\"" + number(x) + "\" y1=\"" + number(y) + "\" x2=\"" + number(lx) + "\" y2=\"" + number(ly) +
-             "\" stroke=\"#999999\" stroke-width=\"0.7\"/>\n";
+      const double length = std::hypot(lx - x, ly - y), edge = radii[i] + 1.0;
+      if (length > edge) {
+        const double sx = x + (lx - x) * edge / length, sy = y + (ly - y) * edge / length;
+        out += "<line x1=\"" + number(sx) + "\" y1=\"" + number(sy) + "\" x2=\"" + number(lx) + "\" y2=\"" +
+               number(ly) + "\" stroke=\"#999999\" stroke-width=\"0.7\"/>\n";
+      }
     }
     out += "<text x=\"" + number(best.x0) + "\" y=\"" + number(best.y1 - 3.0) + "\" font-size=\"11\">" +
            xml_escape(p->label) + "</text>\n";

@@ -29,8 +29,18 @@ add_test(NAME layer_rule
 
 # The program itself: exit status and output of the README's main job.
 add_test(NAME cli_colour_default COMMAND specshade colour)
-set_tests_properties(cli_colour_default PROPERTIES PASS_REGULAR_EXPRESSION "^sample,X,Y,Z,x,y,L,a,b,R,G,B")
+set_tests_properties(cli_colour_default PROPERTIES PASS_REGULAR_EXPRESSION "\nsample,illuminant,X,Y,Z,x,y,L,a,b,R,G,B,out_of_gamut\ndark_skin,D65,")
 add_test(NAME cli_version COMMAND specshade --version)
+# Standard input and output ("-"): spectra piped in, colours, differences and light metrics out.
+add_test(NAME cli_colour_stdin
+         COMMAND sh -c "$<TARGET_FILE:specshade> colour -o - - < ${PROJECT_SOURCE_DIR}/data/reflectances/colorchecker_ohta.csv")
+set_tests_properties(cli_colour_stdin PROPERTIES PASS_REGULAR_EXPRESSION "\nsample,illuminant,X,Y,Z,[^\n]*\ndark_skin,D65,")
+add_test(NAME cli_delta_e_stdin
+         COMMAND sh -c "$<TARGET_FILE:specshade> delta-e colorchecker-ohta - < ${PROJECT_SOURCE_DIR}/data/reflectances/colorchecker_ohta.csv")
+set_tests_properties(cli_delta_e_stdin PROPERTIES PASS_REGULAR_EXPRESSION "\ndark_skin,0,0,0,0\n")
+add_test(NAME cli_light_stdin
+         COMMAND sh -c "$<TARGET_FILE:specshade> light --format json - < ${PROJECT_SOURCE_DIR}/data/illuminants/cie_d65.csv")
+set_tests_properties(cli_light_stdin PROPERTIES PASS_REGULAR_EXPRESSION "\"CRI_Ra\": 99\\.9")
 set_tests_properties(cli_version PROPERTIES PASS_REGULAR_EXPRESSION "^specshade ${PROJECT_VERSION}\n$")
 add_test(NAME cli_bad_option COMMAND specshade colour --observer cie2100)
 set_tests_properties(cli_bad_option PROPERTIES WILL_FAIL TRUE)

@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "cli_run.hpp"
+#include "spectral/datasets.hpp"
+#include "spectral/io/spectral_file.hpp"
 #include "temporary_directory.hpp"
 
 namespace specshade::cli {
@@ -157,6 +159,40 @@ TEST(CliColour, OutputFileIsWrittenAtomicallyAndKeptOnFailure) {
   std::ifstream second(path);
   EXPECT_EQ(std::string((std::istreambuf_iterator<char>(second)), {}), before);
   EXPECT_EQ(dir.entries(), std::set<std::string>{"out.csv"});  // no temporary file left
+}
+
+// --format cgats: the spectra and the computed fields as Argyll writes them, read back by the
+// project's CGATS reader with the same spectra; several illuminants and CGATS are refused.
+TEST(CliColour, CgatsOutputReadsBack) {
+  const test_support::TemporaryDirectory dir;
+  const auto r = run_cli({"colour", "--format", "cgats", "colorchecker-ohta", "-o", dir.file("cc.ti3")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const SpectralTable table = read_spectral_file(dir.file("cc.ti3"));
+  const auto& ohta = dataset("reflectances/colorchecker_ohta.csv").distributions;
+  EXPECT_EQ(table.distributions.labels(), ohta.labels());
+  EXPECT_LE((table.distributions.values() - ohta.values()).cwiseAbs().maxCoeff(), 1e-12);
+  std::ifstream in(dir.file("cc.ti3"));
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(text.find("XYZ_X XYZ_Y XYZ_Z LAB_L LAB_A LAB_B"), std::string::npos);
+  EXPECT_EQ(run_cli({"colour", "--format", "cgats", "--illuminant", "D65,A"}).status, 1);
+}
+
+TEST(CliColour, SeveralIlluminantsGiveARowPerSampleAndIlluminant) {
+  const auto r = run_cli({"colour", "--illuminant", "D65,a,FL11", "colorchecker-ohta"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = csv_rows(r.out);
+  ASSERT_EQ(rows.size(), 1u + 24u * 3u);
+  EXPECT_EQ(rows[1][0], "dark_skin");
+  EXPECT_EQ(rows[1][1], "D65");
+  EXPECT_EQ(rows[2][1], "a");
+  EXPECT_EQ(rows[3][1], "FL11");
+  EXPECT_EQ(rows[4][0], "light_skin");
+  const auto single = csv_rows(run_cli({"colour", "--illuminant", "F11", "colorchecker-ohta"}).out);
+  EXPECT_EQ(std::vector<std::string>(rows[3].begin() + 2, rows[3].end()),
+            std::vector<std::string>(single[1].begin() + 2, single[1].end()));  // FL11 is F11
+  const auto typo = run_cli({"colour", "--observer", "1964_1O"});
+  EXPECT_EQ(typo.status, 2);
+  EXPECT_NE(typo.err.find("did you mean '1964_10'?"), std::string::npos) << typo.err;
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cli_run.hpp"
+#include "image/png_io.hpp"
 #include "spectral/cmfs.hpp"
 #include "temporary_directory.hpp"
 
@@ -323,15 +324,44 @@ TEST(CliPlot, ArgyllSpectraOfLightsWithTheirChromaticities) {
   EXPECT_EQ(text.find("(white)"), std::string::npos);  // lights: no adopted white
 }
 
-TEST(CliPlot, RefusesPngAndOtherNamesAndIlluminantsForLights) {
+// The PNG is the SVG rasterised at twice its size: same layout, the white point's dot black.
+TEST(CliPlot, PngIsTheSvgAtTwiceItsSize) {
   TemporaryDirectory dir;
-  auto r = run_cli({"plot", "colorchecker", "-o", dir.file("x.png")});
+  const std::string svg = dir.file("cc.svg"), png = dir.file("cc.png");
+  ASSERT_EQ(run_cli({"plot", "colorchecker", "--chromaticity", "-o", svg}).status, 0);
+  const auto r = run_cli({"plot", "colorchecker", "--chromaticity", "-o", png});
+  ASSERT_EQ(r.status, 0) << r.err;
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_file(svg.c_str()));
+  const PngImage image = read_png_rgb8(png);
+  EXPECT_TRUE(image.has_srgb_chunk);
+  EXPECT_EQ(image.image.width(), 2 * doc.child("svg").attribute("width").as_int());
+  EXPECT_EQ(image.image.height(), 2 * doc.child("svg").attribute("height").as_int());
+  // The D65 dot (black, r = 4): its centre, in the panel's and the data area's offsets, x 2.
+  pugi::xml_node panel;
+  for (pugi::xml_node p : doc.child("svg").children("svg"))
+    if (Panel(p).title().rfind("CIE 1931", 0) == 0) panel = p;
+  ASSERT_TRUE(panel);
+  const pugi::xml_node data = Panel(panel).data();
+  pugi::xml_node dot;
+  for (pugi::xml_node circle : all(data, "circle"))
+    if (std::string(circle.child_value("title")) == "D65 (white)") dot = circle;
+  ASSERT_TRUE(dot);
+  const int x = static_cast<int>(2 * (panel.attribute("x").as_double() + data.attribute("x").as_double() +
+                                      dot.attribute("cx").as_double()));
+  const int y = static_cast<int>(2 * (panel.attribute("y").as_double() + data.attribute("y").as_double() +
+                                      dot.attribute("cy").as_double()));
+  const std::uint8_t* pixel = image.image.data() + 3 * (static_cast<std::size_t>(y) * image.image.width() + x);
+  EXPECT_LT(pixel[0] + pixel[1] + pixel[2], 60) << int(pixel[0]) << " " << int(pixel[1]) << " " << int(pixel[2]);
+  const std::uint8_t* corner = image.image.data();
+  EXPECT_EQ(corner[0] + corner[1] + corner[2], 3 * 255);  // the white background
+}
+
+TEST(CliPlot, RefusesOtherNamesAndIlluminantsForLights) {
+  TemporaryDirectory dir;
+  auto r = run_cli({"plot", "colorchecker", "-o", dir.file("x.pdf")});
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("PNG output is not supported"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("OUT.svg or OUT.html"), std::string::npos) << r.err;
-  r = run_cli({"plot", "colorchecker", "-o", dir.file("x.pdf")});
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("expected OUT.svg or OUT.html"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("expected OUT.svg, OUT.png or OUT.html"), std::string::npos) << r.err;
   r = run_cli({"plot", "colorchecker", "--chromaticity=lab", "-o", dir.file("x.svg")});
   EXPECT_EQ(r.status, 2);
   r = run_cli({"plot", "colorchecker", "--chromaticity", "uv", "-o", dir.file("x.svg")});
