@@ -22,6 +22,7 @@ set_source_files_properties(bench_command.cpp colour_command.cpp colour_options.
                             display_options.cpp light_command.cpp output_paths.cpp
                             run.cpp spectral_inputs.cpp PROPERTIES UNITY_GROUP commands_1)
 set_source_files_properties(atlas_command.cpp compare_command.cpp figures_command.cpp plot_command.cpp render_command.cpp
+                            upsample_command.cpp image_command.cpp
                             PROPERTIES UNITY_GROUP commands_2)
 
 # The version is the project's (CMakeLists.txt), written nowhere else. (On the target, not on

@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -11,6 +12,9 @@
 #include "cli/csv_output.hpp"
 #include "cli/output_paths.hpp"
 #include "cli/spectral_inputs.hpp"
+#include "report/chromaticity_diagram.hpp"
+#include "report/html_report.hpp"
+#include "report/spectra_plot.hpp"
 #include "spectral/errors.hpp"
 #include "spectral/io/cgats_writer.hpp"
 #include "spectral/sample_colours.hpp"
@@ -23,6 +27,7 @@ struct ColourCommandOptions {
   ColourOptions colour;
   std::string format = "csv";
   std::string output;
+  std::string report;
   std::vector<std::string> files;
 };
 
@@ -102,6 +107,43 @@ std::string to_json(const std::vector<ColoursUnder>& results, const ColourSettin
   return json{{"settings", settings}, {"samples", samples}}.dump(2) + "\n";
 }
 
+// DIR/index.html: the spectra, their chromaticities under the first illuminant and the table.
+void write_colour_report(const std::string& directory, const std::vector<std::string>& sources,
+                         const MultiSpectralDistributions& samples, const std::vector<NamedIlluminant>& lights,
+                         const std::vector<ColoursUnder>& results, const ColourSettings& s) {
+  std::string source_names;
+  for (const auto& source : sources) source_names.append(source_names.empty() ? "" : ", ").append(source);
+  HtmlReport report("specshade colour: " + source_names);
+  std::string illuminants;
+  for (const auto& light : lights) illuminants.append(illuminants.empty() ? "" : ", ").append(light.name);
+  report.add_paragraph(fmt::format("{} samples under {}; {}, {}, {:g}-{:g} nm at {:g} nm; RGB linear {}, adaptation {}.",
+                                   samples.channel_count(), illuminants, to_string(s.observer), to_string(s.method),
+                                   s.shape.start_nm, s.shape.end_nm, s.shape.interval_nm, s.space, to_string(s.adaptation)));
+  report.add_svg(spectra_svg_plot(samples, samples.labels(), s.emissive));
+  std::optional<SpectralDistribution> light;
+  if (!s.emissive) light = lights.front().sd;
+  ChromaticityDiagramStyle style;
+  if (light) style.white = illuminant_white(*light, lights.front().name);
+  report.add_paragraph(s.emissive ? std::string("Chromaticities of the light sources (CIE 1931 2°, 360-830 nm at 1 nm).")
+                                  : "Chromaticities under " + lights.front().name +
+                                        " (CIE 1931 2°, 360-830 nm at 1 nm; the table uses the settings above).");
+  report.add_svg(svg_chromaticity_diagram(spectra_chromaticities(samples, samples.labels(), light),
+                                          ChromaticityDiagram::CIE1931_xy, style));
+  const auto f = [](double v) { return fmt::format("{:.4f}", v); };
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t i = 0; i < results.front().colours.size(); ++i)
+    for (const auto& under : results) {
+      const SampleColour& c = under.colours[i];
+      rows.push_back({c.sample, under.illuminant, f(c.XYZ.x()), f(c.XYZ.y()), f(c.XYZ.z()), f(c.xy.x()), f(c.xy.y()),
+                      f(c.Lab.x()), f(c.Lab.y()), f(c.Lab.z()), f(c.RGB.x()), f(c.RGB.y()), f(c.RGB.z()),
+                      c.out_of_gamut ? "yes" : ""});
+    }
+  report.add_heading("Colours");
+  report.add_table({"sample", "illuminant", "X", "Y", "Z", "x", "y", "L*", "a*", "b*", "R", "G", "B", "out of gamut"},
+                   std::move(rows));
+  report.write((std::filesystem::path(directory) / "index.html").string());
+}
+
 }  // namespace
 
 Command add_colour_command(CLI::App& app) {
@@ -113,11 +155,14 @@ Command add_colour_command(CLI::App& app) {
       ->check(CLI::IsMember({"csv", "json", "cgats"}))
       ->capture_default_str();
   sub->add_option("-o,--output", o->output, "Write to this file (atomically; '-' or none: standard output)");
+  sub->add_option("--report", o->report,
+                  "Also write DIR/index.html: the spectra, their xy diagram and the table (self-contained HTML)");
   sub->add_option("FILE", o->files,
                   "Spectral files (CSV in either layout, CGATS .sp/.ti3, CxF3), '-' for standard input, or a built-in "
                   "set: colorchecker, colorchecker-ohta, cri-tcs, cie224-ces (default: colorchecker)");
   return {sub, [o](std::ostream& out, std::ostream& err) {
             check_output_file("-o", o->output.empty() ? "-" : o->output);
+            if (!o->report.empty()) check_output_directory("--report", o->report);
             const ColourSettings settings = colour_settings(o->colour);
             InputDiagnostics diagnostics;
             const auto lights = load_illuminants(o->colour, diagnostics);
@@ -138,6 +183,10 @@ Command add_colour_command(CLI::App& app) {
                                      : o->format == "cgats" ? to_cgats(samples, results.front(), settings)
                                                             : to_csv(results, settings_comment_lines(o->colour, settings));
             write_text_output(o->output, text, out);
+            if (!o->report.empty()) {
+              create_output_directory("--report", o->report);
+              write_colour_report(o->report, sources, samples, lights, results, settings);
+            }
           }};
 }
 

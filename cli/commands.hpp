@@ -33,5 +33,7 @@ Command add_compare_command(CLI::App& app);
 Command add_atlas_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
 Command add_plot_command(CLI::App& app);
+Command add_upsample_command(CLI::App& app);
+Command add_image_command(CLI::App& app);
 
 }  // namespace specshade::cli

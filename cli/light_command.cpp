@@ -11,6 +11,9 @@
 #include "cli/csv_output.hpp"
 #include "cli/output_paths.hpp"
 #include "cli/spectral_inputs.hpp"
+#include "report/chromaticity_diagram.hpp"
+#include "report/html_report.hpp"
+#include "report/spectra_plot.hpp"
 #include "spectral/cmfs.hpp"
 #include "spectral/colour/colour_models.hpp"
 #include "spectral/errors.hpp"
@@ -30,6 +33,7 @@ struct LightOptions {
   std::string units = "radiance";
   std::string format = "csv";
   std::string output;
+  std::string report;
   std::vector<std::string> sources;
 };
 
@@ -168,6 +172,44 @@ std::string light_json(const std::vector<LightMetrics>& rows, const LightOptions
   return json{{"settings", settings}, {"samples", samples}}.dump(2) + "\n";
 }
 
+// DIR/index.html: the SPDs, their chromaticities with the Planckian locus, and the indices.
+void write_light_report(const std::string& directory, const std::vector<LightSource>& sources,
+                        const std::vector<LightMetrics>& rows) {
+  HtmlReport report("specshade light");
+  std::vector<double> wavelengths;
+  for (double nm = 360.0; nm <= 830.0; nm += 1.0) wavelengths.push_back(nm);
+  Eigen::MatrixXd values(static_cast<Eigen::Index>(wavelengths.size()), static_cast<Eigen::Index>(sources.size()));
+  std::vector<std::string> labels;
+  for (std::size_t k = 0; k < sources.size(); ++k) {
+    labels.push_back(sources[k].name);
+    const auto& spd = sources[k].spd;
+    for (std::size_t i = 0; i < wavelengths.size(); ++i) {
+      const bool inside = wavelengths[i] >= spd.wavelengths_nm().front() && wavelengths[i] <= spd.wavelengths_nm().back();
+      values(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = inside ? spd(wavelengths[i]) : 0.0;
+    }
+  }
+  const MultiSpectralDistributions spds(wavelengths, values, labels, "light sources");
+  report.add_paragraph("Relative spectral power (each source scaled to its peak; 360-830 nm at 1 nm, zero outside the data).");
+  report.add_svg(spectra_svg_plot(spds, labels, true));
+  std::vector<ChromaticitySample> points;
+  for (std::size_t k = 0; k < rows.size(); ++k) points.push_back({rows[k].sample, rows[k].xy, spectra_plot_colour(k)});
+  report.add_svg(svg_chromaticity_diagram(points, ChromaticityDiagram::CIE1931_xy));
+  report.add_svg(svg_chromaticity_diagram(points, ChromaticityDiagram::CIE1976_uv));
+  const auto f = [](double v, int digits) { return fmt::format("{:.{}f}", v, digits); };
+  std::vector<std::vector<std::string>> table;
+  for (const auto& m : rows)
+    table.push_back({m.sample, f(m.xy.x(), 4), f(m.xy.y(), 4), f(m.cri.CCT_K, 1), f(m.cri.Duv, 5), f(m.cri.Ra, 1),
+                     f(m.cri.R[8], 1), f(m.cfi.R_f, 1), f(m.cfi.R_g, 1), m.cri.reference, m.cfi.reference});
+  report.add_heading("Colour rendering");
+  report.add_table({"source", "x", "y", "CCT (K)", "Duv", "Ra", "R9", "Rf", "Rg", "CIE 13.3 reference", "CIE 224 reference"},
+                   std::move(table));
+  if (!rows.empty()) {
+    report.add_paragraph("Ra, R9: " + rows.front().cri.method + ".");
+    report.add_paragraph("Rf, Rg: " + rows.front().cfi.method + ".");
+  }
+  report.write((std::filesystem::path(directory) / "index.html").string());
+}
+
 }  // namespace
 
 Command add_light_command(CLI::App& app) {
@@ -181,12 +223,15 @@ Command add_light_command(CLI::App& app) {
   sub->add_flag_callback("--irradiance", [o] { o->units = "irradiance"; }, "Same as --units irradiance");
   sub->add_option("--format", o->format, "csv or json")->check(CLI::IsMember({"csv", "json"}))->capture_default_str();
   sub->add_option("-o,--output", o->output, "Write to this file (atomically; '-' or none: standard output)");
+  sub->add_option("--report", o->report,
+                  "Also write DIR/index.html: the SPDs, xy and u'v' diagrams and the indices (self-contained HTML)");
   sub->add_option("SOURCE", o->sources,
                   "SPD files (every column a source; CSV, CGATS or CxF), '-' for standard input, or illuminant names "
                   "(F2, LED-B3, D65, ...)")
       ->required();
   return {sub, [o](std::ostream& out, std::ostream& err) {
             check_output_file("-o", o->output.empty() ? "-" : o->output);
+            if (!o->report.empty()) check_output_directory("--report", o->report);
             InputDiagnostics diagnostics;
             const auto sources = light_sources(*o, diagnostics);
             print_diagnostics(err, diagnostics);
@@ -203,6 +248,10 @@ Command add_light_command(CLI::App& app) {
                                    source.name, rows.back().cri.DC, kCRIMaximumDC);
             }
             write_text_output(o->output, o->format == "json" ? light_json(rows, *o) : light_csv(rows, *o), out);
+            if (!o->report.empty()) {
+              create_output_directory("--report", o->report);
+              write_light_report(o->report, sources, rows);
+            }
           }};
 }
 

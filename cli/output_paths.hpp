@@ -19,6 +19,10 @@ void check_output_file(const std::string& option, const std::string& path);
 // writable directory, or its nearest existing ancestor must be. Throws Error "OPTION: PATH: ...".
 void check_output_directory(const std::string& option, const std::string& path);
 
+// Creates directory path (and its parents) once the computation is done; throws Error
+// "PATH: cannot create the OPTION directory: ..." when it cannot.
+void create_output_directory(const std::string& option, const std::string& path);
+
 // text to path (atomically: image/atomic_write.hpp), or to out when path is empty or "-".
 void write_text_output(const std::string& path, const std::string& text, std::ostream& out);
 

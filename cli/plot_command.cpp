@@ -20,12 +20,12 @@
 #include "image/atomic_write.hpp"
 #include "report/chromaticity_diagram.hpp"
 #include "report/html_report.hpp"
+#include "report/spectra_plot.hpp"
 #include "report/svg_raster.hpp"
 #include "report/svg_plot.hpp"
 #include "spectral/colour/cct.hpp"
 #include "spectral/colour/colour_models.hpp"
 #include "spectral/errors.hpp"
-#include "spectral/tristimulus.hpp"
 
 namespace specshade::cli {
 
@@ -39,15 +39,6 @@ struct PlotCommandOptions {
   std::string illuminant_column;
   bool emissive = false;
 };
-
-// matplotlib's tab10, as svg_plot picks it, with a line style per round of ten colours so
-// that up to 40 spectra are told apart in the legend.
-constexpr const char* kPlotColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
-                                        "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
-constexpr const char* kPlotDashes[] = {"", "6 3", "2 2", "9 3 2 3"};
-constexpr std::size_t kPlotLegendMax = 60;  // more samples: no legend (it would be taller than the image limit)
-
-std::string plot_colour(std::size_t k) { return kPlotColours[k % 10]; }
 
 std::string plot_extension(const std::string& path) {
   std::string e = std::filesystem::path(path).extension().string();
@@ -72,43 +63,6 @@ std::string plot_sources_text(const std::vector<std::string>& files) {
   return text;
 }
 
-std::string plot_spectra_svg(const MultiSpectralDistributions& samples, const std::vector<std::string>& labels,
-                             bool emissive) {
-  SvgAxes axes;
-  axes.title = emissive ? "Relative spectral power distributions" : "Spectral reflectance";
-  axes.x_label = "wavelength (nm)";
-  axes.y_label = emissive ? "relative spectral power (peak = 1)" : "reflectance factor";
-  const std::size_t n = samples.channel_count();
-  axes.legend = n <= kPlotLegendMax;
-  axes.width = 640;
-  axes.height = axes.legend ? std::max(420, 110 + 18 * static_cast<int>(n)) : 420;
-  // Colour k % 10 and, per round of ten, the next dash pattern.
-  for (const char* dash : kPlotDashes) axes.series_dashes.insert(axes.series_dashes.end(), 10, dash);
-  axes.series_width = 1.6;
-  std::vector<SvgSeries> series;
-  double lo = 0.0, hi = 1.0;
-  for (std::size_t k = 0; k < n; ++k) {
-    SvgSeries s;
-    s.name = labels[k];
-    s.colour = plot_colour(k);
-    s.x = samples.wavelengths_nm();
-    const Eigen::VectorXd column = samples.values().col(static_cast<Eigen::Index>(k));
-    s.y.assign(column.data(), column.data() + column.size());
-    if (emissive) {
-      const double peak = column.maxCoeff();
-      if (peak > 0.0)
-        for (double& v : s.y) v /= peak;
-    }
-    for (double v : s.y) lo = std::min(lo, v), hi = std::max(hi, v);
-    series.push_back(std::move(s));
-  }
-  axes.y_range = SvgRange{std::floor(lo * 10.0) / 10.0, std::ceil(hi * 10.0 - 1e-9) / 10.0};
-  // The measured range, not widened to round numbers: the curves span the plot.
-  const auto& wavelengths = samples.wavelengths_nm();
-  if (wavelengths.size() >= 2) axes.x_range = SvgRange{wavelengths.front(), wavelengths.back()};
-  return svg_line_plot(series, axes);
-}
-
 // Legend names: load_samples prefixes labels with their source ("DIR/F5.sp:1") when there
 // are several; the file name alone says as much here, and a file's only sample is its name.
 std::vector<std::string> plot_labels(const MultiSpectralDistributions& samples, const std::vector<std::string>& sources) {
@@ -124,12 +78,6 @@ std::vector<std::string> plot_labels(const MultiSpectralDistributions& samples, 
   }
   return labels;
 }
-
-struct PlotChromaticity {
-  std::string label;
-  Eigen::Vector2d xy;
-  std::string colour;
-};
 
 }  // namespace
 
@@ -171,36 +119,23 @@ Command add_plot_command(CLI::App& app) {
             const MultiSpectralDistributions samples = load_samples(o->files, reading, diagnostics);
             const std::vector<std::string> labels = plot_labels(samples, o->files);
             print_diagnostics(err, diagnostics);
-            if (samples.channel_count() > kPlotLegendMax)
+            if (samples.channel_count() > kSpectraPlotLegendMax)
               err << "specshade plot: " << samples.channel_count() << " samples: the spectra are drawn without a legend\n";
 
-            // CIE 1931 2°, 360-830 nm at 1 nm: the CMFs' own table (CIE 015:2018 §7.1, summation).
-            const SpectralShape shape{360.0, 830.0, 1.0};
-            const TristimulusWeights weights = tristimulus_weights(
-                Observer::CIE1931_2deg, light ? &*light : nullptr, TristimulusMethod::Integration, shape);
-            const Eigen::Matrix3Xd XYZ = msds_to_XYZ(samples, weights);
-            std::vector<PlotChromaticity> points;
-            for (std::size_t k = 0; k < samples.channel_count(); ++k)
-              points.push_back({labels[k], XYZ_to_xy(XYZ.col(static_cast<Eigen::Index>(k))), plot_colour(k)});
+            const std::vector<ChromaticitySample> points = spectra_chromaticities(samples, labels, light);
             std::optional<ChromaticitySample> white;
             const std::string illuminant_name = std::filesystem::exists(o->illuminant)
                                                     ? std::filesystem::path(o->illuminant).stem().string()
                                                     : o->illuminant;
-            if (light) {
-              white = ChromaticitySample{illuminant_name + " (white)",
-                                         XYZ_to_xy(sd_to_XYZ(SpectralDistribution::constant(1.0, shape), weights)),
-                                         "#000000"};
-            }
+            if (light) white = illuminant_white(*light, illuminant_name);
 
-            std::vector<std::string> panels{plot_spectra_svg(samples, labels, o->emissive)};
+            std::vector<std::string> panels{spectra_svg_plot(samples, labels, o->emissive)};
             std::vector<ChromaticityDiagram> diagrams;
             if (o->chromaticity == "xy" || o->chromaticity == "both") diagrams.push_back(ChromaticityDiagram::CIE1931_xy);
             if (o->chromaticity == "uv" || o->chromaticity == "both") diagrams.push_back(ChromaticityDiagram::CIE1976_uv);
-            std::vector<ChromaticitySample> diagram_samples;
-            for (const auto& p : points) diagram_samples.push_back({p.label, p.xy, p.colour});
             ChromaticityDiagramStyle style;
             style.white = white;
-            for (ChromaticityDiagram d : diagrams) panels.push_back(svg_chromaticity_diagram(diagram_samples, d, style));
+            for (ChromaticityDiagram d : diagrams) panels.push_back(svg_chromaticity_diagram(points, d, style));
 
             const std::string extension = plot_extension(o->output);
             const std::string image = panels.size() == 1 ? panels.front() : svg_grid(panels, 2);
@@ -221,7 +156,7 @@ Command add_plot_command(CLI::App& app) {
               std::vector<std::string> header{"sample", "x", "y", "u′", "v′"};
               if (o->emissive) header.insert(header.end(), {"CCT (K)", "Duv"});
               std::vector<std::vector<std::string>> rows;
-              std::vector<PlotChromaticity> table = points;
+              std::vector<ChromaticitySample> table = points;
               if (white) table.push_back({white->label, white->xy, {}});
               for (const auto& p : table) {
                 const Eigen::Vector2d uv = xy_to_Luv_uv(p.xy);

@@ -10,7 +10,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   CLI::App app{"specshade: spectral colorimetry and the cost of the RGB shortcut"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "specshade " SPECSHADE_VERSION);
-  const std::vector<Command> commands{add_colour_command(app), add_delta_e_command(app), add_light_command(app), add_render_command(app), add_compare_command(app), add_atlas_command(app), add_bench_command(app), add_plot_command(app), add_figures_command(app), add_datasets_command(app)};
+  const std::vector<Command> commands{add_colour_command(app), add_delta_e_command(app), add_light_command(app), add_render_command(app), add_compare_command(app), add_atlas_command(app), add_bench_command(app), add_plot_command(app), add_upsample_command(app), add_figures_command(app), add_image_command(app), add_datasets_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

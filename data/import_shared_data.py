@@ -109,6 +109,14 @@ TABLES = [
      "CIE 224:2017 colour evaluation samples CES01-CES99 (also ANSI/IES TM-30-20), spectral radiance factors, 1 nm (the computation grid of CIE 224)",
      "CIE 224:2017 CIE 2017 Colour Fidelity Index for accurate scientific use; ANSI/IES TM-30-20; via colour-science colour/quality/datasets/tcs_cfi2017_1_nm.csv.gz (columns CES01-CES99 in file order = colour-science TCS0-TCS98)",
      CS + "; data originally published by the CIE and the IES", "linear", "constant"),
+    ("mallett2019_srgb_basis.csv", "upsampling/mallett2019_srgb_basis.csv", "reflectance",
+     "Mallett & Yuksel (2019) sRGB basis reflectances red, green, blue (any linear sRGB c in [0,1]^3 is c_r red + c_g green + c_b blue; the three sum to 1), 5 nm",
+     "I. Mallett and C. Yuksel (2019), Spectral Primary Decomposition for Rendering with sRGB Reflectance, EGSR 2019 (DL-only/industry track), doi:10.2312/SR.20191216; via colour-science DATA_BASIS_FUNCTIONS_sRGB_MALLETT2019",
+     CS + "; values published by the paper's authors", "linear", "constant"),
+    ("smits1999_basis.csv", "upsampling/smits1999_basis.csv", "reflectance",
+     "Smits (1999) RGB-to-spectrum basis spectra white, cyan, magenta, yellow, red, green, blue on 10 bins over 380-720 nm (bin centres as in colour-science)",
+     "B. Smits (1999), An RGB-to-spectrum conversion for reflectances, Journal of Graphics Tools 4(4), 11-22; via colour-science DATA_SMITS1999",
+     CS + "; values published by the paper's author", "linear", "constant"),
 ]
 
 METALS = [

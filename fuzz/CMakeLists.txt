@@ -22,7 +22,8 @@ endif()
 set(SPECSHADE_FUZZ_SANITIZERS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
                               -fno-omit-frame-pointer)
 
-set(SPECSHADE_FUZZERS fuzz_csv fuzz_cgats fuzz_cxf fuzz_spectral_text fuzz_scene_json fuzz_spectral_exr fuzz_exr_rgb)
+set(SPECSHADE_FUZZERS fuzz_csv fuzz_cgats fuzz_cxf fuzz_spectral_text fuzz_scene_json fuzz_spectral_exr fuzz_exr_rgb
+                      fuzz_envi_header)
 foreach(harness IN LISTS SPECSHADE_FUZZERS)
   add_executable(${harness} ${harness}.cpp)
   target_compile_options(${harness} PRIVATE ${SPECSHADE_FUZZ_SANITIZERS})

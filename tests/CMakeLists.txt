@@ -86,6 +86,22 @@ add_test(NAME cli_bench_report_renders_in_chromium
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh ${CMAKE_CURRENT_BINARY_DIR}/bench_report/index.html)
 set_tests_properties(cli_bench_report_renders_in_chromium PROPERTIES FIXTURES_REQUIRED bench_report)
 
+# `colour --report` and `light --report`: the pages with their plots, in a browser.
+add_test(NAME cli_colour_report
+         COMMAND specshade colour --illuminant D65,A --report ${CMAKE_CURRENT_BINARY_DIR}/colour_report
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/colour_report.csv colorchecker)
+set_tests_properties(cli_colour_report PROPERTIES FIXTURES_SETUP colour_report)
+add_test(NAME cli_colour_report_renders_in_chromium
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh ${CMAKE_CURRENT_BINARY_DIR}/colour_report/index.html)
+set_tests_properties(cli_colour_report_renders_in_chromium PROPERTIES FIXTURES_REQUIRED colour_report TIMEOUT 300)
+add_test(NAME cli_light_report
+         COMMAND specshade light F2 F11 LED-B3 LED-RGB1 A --report ${CMAKE_CURRENT_BINARY_DIR}/light_report
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/light_report.csv)
+set_tests_properties(cli_light_report PROPERTIES FIXTURES_SETUP light_report)
+add_test(NAME cli_light_report_renders_in_chromium
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh ${CMAKE_CURRENT_BINARY_DIR}/light_report/index.html)
+set_tests_properties(cli_light_report_renders_in_chromium PROPERTIES FIXTURES_REQUIRED light_report TIMEOUT 300)
+
 # `specshade plot`: spectra and both chromaticity diagrams of the ColorChecker as an HTML page,
 # and the page in a browser. cli_plot_test.cpp parses the SVG with pugixml.
 find_package(pugixml CONFIG REQUIRED)
