@@ -16,6 +16,9 @@
 #include "analysis/atlas.hpp"
 #include "analysis/cosine_lobe_fit.hpp"
 #include "report/html_report.hpp"
+#include "spectral/illuminants.hpp"
+#include "spectral/quality/colour_fidelity_index.hpp"
+#include "spectral/quality/colour_rendering_index.hpp"
 #include "shading/models/microfacet.hpp"
 #include "report/svg_plot.hpp"
 #include "spectral/errors.hpp"
@@ -121,10 +124,21 @@ Command add_atlas_command(CLI::App& app) {
             report.add_paragraph("The object's colour C_0 taken under white light E while the real light is another: "
                                  "unadapted (what the RGB shortcut shows against the truth) and adapted with CAT02 from "
                                  "the light's white to E (what remains after white balancing).");
+            report.add_paragraph("The adapted error is what a colour rendering index measures against the light's own "
+                                 "reference illuminant: CIE 13.3 Ra (8 samples, U*V*W*) and CIE 224 Rf (99 samples, "
+                                 "CAM02-UCS) of each light beside it.");
             std::vector<std::vector<std::string>> summary_rows;
-            for (const auto& s : summaries)
-              summary_rows.push_back({s.illuminant, n3(s.mean_unadapted), n3(s.max_unadapted), n3(s.mean_adapted), n3(s.max_adapted)});
-            report.add_table({"illuminant", "mean unadapted", "max unadapted", "mean adapted", "max adapted"}, summary_rows);
+            std::map<std::string, std::pair<double, double>> rendering;  // illuminant: Ra, Rf
+            for (const auto& s : summaries) {
+              const SpectralDistribution light = illuminant(s.illuminant);
+              rendering[s.illuminant] = {colour_rendering_index(light).Ra, colour_fidelity_index(light).R_f};
+              summary_rows.push_back({s.illuminant, n3(s.mean_unadapted), n3(s.max_unadapted), n3(s.mean_adapted),
+                                      n3(s.max_adapted), fmt::format("{:.1f}", rendering[s.illuminant].first),
+                                      fmt::format("{:.1f}", rendering[s.illuminant].second)});
+            }
+            report.add_table({"illuminant", "mean unadapted", "max unadapted", "mean adapted", "max adapted", "Ra (CIE 13.3)",
+                              "Rf (CIE 224)"},
+                             summary_rows);
             std::map<std::string, SvgSeries> per_light;
             for (const auto& e : white_light) {
               auto& s = per_light[e.illuminant];
@@ -164,7 +178,9 @@ Command add_atlas_command(CLI::App& app) {
                                                                         {"max", c.max_delta_E00}};
               for (const auto& s : summaries)
                 j["white_light"][s.illuminant] = {{"mean_unadapted", s.mean_unadapted}, {"max_unadapted", s.max_unadapted},
-                                                  {"mean_adapted", s.mean_adapted}, {"max_adapted", s.max_adapted}};
+                                                  {"mean_adapted", s.mean_adapted}, {"max_adapted", s.max_adapted},
+                                                  {"CRI_Ra", rendering[s.illuminant].first},
+                                                  {"CFI_Rf", rendering[s.illuminant].second}};
               for (const auto& f : fits)
                 j["cosine_fit"][f.form] = {{"a", f.a}, {"exponent", f.exponent}, {"rms_residual", f.rms_residual},
                                            {"mean_dE00", f.mean_delta_E00}, {"max_dE00", f.max_delta_E00}};

@@ -72,6 +72,12 @@ add_test(NAME cli_compare_report_renders_in_chromium
 set_tests_properties(cli_compare_report_renders_in_chromium PROPERTIES FIXTURES_REQUIRED compare_report)
 add_test(NAME cli_atlas COMMAND specshade atlas --out ${CMAKE_CURRENT_BINARY_DIR}/atlas --json ${CMAKE_CURRENT_BINARY_DIR}/atlas_metrics.json)
 set_tests_properties(cli_atlas PROPERTIES FIXTURES_SETUP atlas_report)
+# The atlas's white-light table carries each light's colour rendering indices (F11: Ra 82.8,
+# CIE 015 83; Rf 80.2, colour_fidelity_index_test.cpp).
+add_test(NAME cli_atlas_colour_rendering
+         COMMAND python3 -c "import json,sys; r=json.load(open(sys.argv[1]))['white_light']['F11']; assert abs(r['CRI_Ra']-82.83)<0.01 and abs(r['CFI_Rf']-80.15)<0.01, r"
+                 ${CMAKE_CURRENT_BINARY_DIR}/atlas_metrics.json)
+set_tests_properties(cli_atlas_colour_rendering PROPERTIES FIXTURES_REQUIRED atlas_report)
 add_test(NAME cli_atlas_renders_in_chromium
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh ${CMAKE_CURRENT_BINARY_DIR}/atlas/index.html)
 set_tests_properties(cli_atlas_renders_in_chromium PROPERTIES FIXTURES_REQUIRED atlas_report)
