@@ -249,35 +249,58 @@ class SpectralCsvParser {
                            " nm; expected strictly increasing wavelengths");
   }
 
-  // Samples as columns: the current record is the first data row.
+  // Samples as columns: the current record is the first data row. Rows of plain numbers
+  // take the reader's fast path (next_number_record); any other row, and any row the fast
+  // path refuses, is read field by field, which says what is wrong with it.
   void read_samples_as_columns() {
     const std::size_t columns = labels_.size() + 1;
     first_data_line_ = reader_.record_line();
     // Room for as many rows as there are bytes for rows like the first (no copies as it grows).
     const std::size_t row_bytes = std::max<std::size_t>(reader_.record_text().size(), 1);
     values_.reserve(labels_.size() * (input_.size() / row_bytes + 1));
-    do {
-      const std::size_t line = reader_.record_line();
-      if (fields_.size() != columns)
-        throw ParseError(source_, line,
-                         "expected " + std::to_string(columns) + " columns (as in the " +
-                             (has_header_ ? "header on line " + std::to_string(header_line_)
-                                          : "first row, line " + std::to_string(first_data_line_)) +
-                             "), found " + std::to_string(fields_.size()));
-      for (std::size_t i = 0; i < columns; ++i) {
-        const ParsedNumber parsed = number(fields_[i]);
-        if (!parsed.ok()) {
-          const std::string column = i == 0 ? std::string("wavelength_nm") : "'" + labels_[i - 1] + "'";
-          throw ParseError(source_, line, "column " + column + ": " + number_problem_message(fields_[i], parsed.problem));
-        }
-        if (i == 0) {
-          check_increasing(parsed.value, fields_[0], line);
-          wavelengths_.push_back(parsed.value);
-        } else {
-          values_.push_back(parsed.value);
-        }
+    read_columns_row(columns);
+    std::vector<double> row;
+    row.reserve(columns);
+    for (;;) {
+      std::string_view comment;
+      while (reader_.skip_blank_or_comment_line(comment)) {
       }
-    } while (next_record());
+      if (reader_.at_end()) break;
+      const auto mark = reader_.mark();
+      row.clear();
+      if (reader_.next_number_record(row, columns) && row[0] > wavelengths_.back()) {
+        wavelengths_.push_back(row[0]);
+        values_.insert(values_.end(), row.begin() + 1, row.end());
+        continue;
+      }
+      reader_.rewind(mark);
+      if (!next_record()) break;
+      read_columns_row(columns);
+    }
+  }
+
+  // The current record (fields_) as a row: wavelength, then one value per sample.
+  void read_columns_row(std::size_t columns) {
+    const std::size_t line = reader_.record_line();
+    if (fields_.size() != columns)
+      throw ParseError(source_, line,
+                       "expected " + std::to_string(columns) + " columns (as in the " +
+                           (has_header_ ? "header on line " + std::to_string(header_line_)
+                                        : "first row, line " + std::to_string(first_data_line_)) +
+                           "), found " + std::to_string(fields_.size()));
+    for (std::size_t i = 0; i < columns; ++i) {
+      const ParsedNumber parsed = number(fields_[i]);
+      if (!parsed.ok()) {
+        const std::string column = i == 0 ? std::string("wavelength_nm") : "'" + labels_[i - 1] + "'";
+        throw ParseError(source_, line, "column " + column + ": " + number_problem_message(fields_[i], parsed.problem));
+      }
+      if (i == 0) {
+        check_increasing(parsed.value, fields_[0], line);
+        wavelengths_.push_back(parsed.value);
+      } else {
+        values_.push_back(parsed.value);
+      }
+    }
   }
 
   // Samples as rows: wavelengths from the header; each record a sample.

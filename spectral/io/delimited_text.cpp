@@ -3,6 +3,7 @@
 #include <array>
 
 #include "spectral/errors.hpp"
+#include "spectral/io/text_input.hpp"
 
 namespace specshade {
 
@@ -85,6 +86,44 @@ bool DelimitedTextReader::next_record(std::vector<std::string_view>& fields, con
   const char* const record_begin = begin + position_;
   record_text_ = std::string_view(record_begin, static_cast<std::size_t>(record_end - record_begin));
   if (!record_text_.empty() && record_text_.back() == '\r') record_text_.remove_suffix(1);
+  position_ = static_cast<std::size_t>(p - begin);
+  return true;
+}
+
+bool DelimitedTextReader::next_number_record(std::vector<double>& values, std::size_t field_count) {
+  const char* const begin = text_.data();
+  const char* const end = begin + text_.size();
+  const char* p = begin + position_;
+  const std::size_t values_before = values.size();
+  const auto is_padding = [this](char c) { return (c == ' ' || c == '\t' || c == '\r') && c != separator_; };
+  const auto fail = [&] {
+    values.resize(values_before);
+    return false;
+  };
+  for (std::size_t field = 0;; ++field) {
+    while (p < end && is_padding(*p)) ++p;
+    double value = 0;
+    const char* stop = parse_finite_number_prefix(p, end, '.', value);
+    if (stop != nullptr && stop < end && *stop == ',' && separator_ != ',')
+      stop = parse_finite_number_prefix(p, end, ',', value);
+    if (stop == nullptr) return fail();
+    values.push_back(value);
+    p = stop;
+    while (p < end && is_padding(*p)) ++p;
+    const bool last_field = p == end || *p == '\n';
+    if (last_field != (field + 1 == field_count)) return fail();
+    if (last_field) break;
+    if (*p != separator_) return fail();
+    ++p;
+  }
+  record_line_ = line_;
+  const char* const record_begin = begin + position_;
+  record_text_ = std::string_view(record_begin, static_cast<std::size_t>(p - record_begin));
+  if (!record_text_.empty() && record_text_.back() == '\r') record_text_.remove_suffix(1);
+  if (p < end) {  // the '\n'
+    ++p;
+    ++line_;
+  }
   position_ = static_cast<std::size_t>(p - begin);
   return true;
 }

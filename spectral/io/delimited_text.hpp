@@ -33,6 +33,21 @@ class DelimitedTextReader {
 
   bool at_end() const { return position_ >= text_.size(); }
 
+  // The fast path of a row of numbers: reads the next record straight from the text when it
+  // has exactly field_count fields, each an unquoted number by parse_finite_number_prefix
+  // (text_input.hpp; with ',' as the decimal mark where a number stops at ',' and the
+  // separator is not ','), padded only by blanks, and appends their values to values. Returns
+  // false otherwise, consuming nothing and leaving values as it was: the caller then reads the
+  // record with next_record, which tells what is wrong.
+  bool next_number_record(std::vector<double>& values, std::size_t field_count);
+
+  // Where the reader is, to come back to (a record the caller wants to read again).
+  struct Mark {
+    std::size_t position, line;
+  };
+  Mark mark() const { return {position_, line_}; }
+  void rewind(Mark m) { position_ = m.position, line_ = m.line; }
+
   // The line on which the last record started (1-based), and that record's text as written
   // (without its line break), e.g. to read a comment line whole.
   std::size_t record_line() const { return record_line_; }

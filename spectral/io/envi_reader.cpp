@@ -388,8 +388,7 @@ struct StripLayout {
 };
 
 template <class Src, bool Swap, class T>
-std::size_t decode_strip(const StripLayout& l, const unsigned char* raw, std::span<T> out, double scale,
-                         std::size_t band_in_raw) {
+std::size_t decode_strip(const StripLayout& l, const unsigned char* raw, std::span<T> out, double scale) {
   // Returns the index of the first non-finite value in out, or out.size().
   const std::size_t S = sizeof(Src);
   const std::size_t pixels = l.rows * l.width, B = l.bands;
@@ -400,9 +399,17 @@ std::size_t decode_strip(const StripLayout& l, const unsigned char* raw, std::sp
     return std::isfinite(out[d]);  // also a float64 value beyond the range of float
   };
   switch (l.interleave) {
-    case EnviInterleave::BSQ:  // raw holds one band's strip
-      for (std::size_t i = 0; i < pixels; ++i)
-        if (!put(i * B + band_in_raw, raw + i * S)) return i * B + band_in_raw;
+    case EnviInterleave::BSQ:  // raw holds the strip of each band in turn; transposed in blocks of
+                               // pixels whose bands stay in cache (a pass per band over the whole
+                               // strip would write every bands-th value of 16 MB bands times)
+      for (std::size_t p0 = 0; p0 < pixels; p0 += 1024) {
+        const std::size_t p1 = std::min(pixels, p0 + 1024);
+        for (std::size_t b = 0; b < B; ++b) {
+          const unsigned char* band = raw + b * pixels * S;
+          for (std::size_t i = p0; i < p1; ++i)
+            if (!put(i * B + b, band + i * S)) return i * B + b;
+        }
+      }
       break;
     case EnviInterleave::BIL:
       for (std::size_t r = 0; r < l.rows; ++r)
@@ -421,7 +428,7 @@ std::size_t decode_strip(const StripLayout& l, const unsigned char* raw, std::sp
 }
 
 template <class T>
-using Decoder = std::size_t (*)(const StripLayout&, const unsigned char*, std::span<T>, double, std::size_t);
+using Decoder = std::size_t (*)(const StripLayout&, const unsigned char*, std::span<T>, double);
 
 template <class T, bool Swap>
 Decoder<T> decoder_for(EnviDataType type) {
@@ -466,16 +473,16 @@ void EnviReader::read_rows_as(std::size_t y0, std::size_t y1, std::span<T> out) 
                                  pixel % W, y0 + pixel / W, band, where, static_cast<double>(out[d])));
   };
   if (header_.interleave == EnviInterleave::BSQ) {
-    raw_.resize(rows * W * S);
-    for (std::size_t b = 0; b < B; ++b) {
-      pread_exactly(base + ((static_cast<std::uint64_t>(b) * H + y0) * W) * S, raw_.size(), raw_.data());
-      const std::size_t bad = decode(layout, raw_.data(), out, scale, b);
-      if (bad != out.size()) fail_at(bad);
-    }
+    const std::size_t band_bytes = rows * W * S;
+    raw_.resize(band_bytes * B);
+    for (std::size_t b = 0; b < B; ++b)
+      pread_exactly(base + ((static_cast<std::uint64_t>(b) * H + y0) * W) * S, band_bytes, raw_.data() + b * band_bytes);
+    const std::size_t bad = decode(layout, raw_.data(), out, scale);
+    if (bad != out.size()) fail_at(bad);
   } else {
     raw_.resize(rows * W * B * S);
     pread_exactly(base + static_cast<std::uint64_t>(y0) * W * B * S, raw_.size(), raw_.data());
-    const std::size_t bad = decode(layout, raw_.data(), out, scale, 0);
+    const std::size_t bad = decode(layout, raw_.data(), out, scale);
     if (bad != out.size()) fail_at(bad);
   }
 }

@@ -96,6 +96,20 @@ ParsedNumber parse_finite_number(std::string_view token, char decimal_mark) {
   return ParsedNumber{value, NumberProblem::None};
 }
 
+const char* parse_finite_number_prefix(const char* first, const char* last, char decimal_mark, double& value) {
+  if (first < last && *first == '+') {
+    ++first;
+    if (first < last && (*first == '+' || *first == '-')) return nullptr;
+  }
+  if (first == last) return nullptr;
+  const auto [stop, error] = fast_float::from_chars_advanced(
+      first, last, value, fast_float::parse_options(fast_float::chars_format::general, decimal_mark));
+  if (error != std::errc() || !std::isfinite(value)) return nullptr;
+  if (value == 0.0 && has_nonzero_significand(std::string_view(first, static_cast<std::size_t>(stop - first))))
+    return nullptr;
+  return stop;
+}
+
 std::string number_problem_message(std::string_view token, NumberProblem problem) {
   std::string message;
   if (problem == NumberProblem::NonFiniteSpelling) return message.append("'").append(token).append("' is not a finite number");

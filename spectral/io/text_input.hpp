@@ -55,6 +55,12 @@ struct ParsedNumber {
 // of locales that write 0,5 (read where the separator is not ','), ','.
 ParsedNumber parse_finite_number(std::string_view token, char decimal_mark = '.');
 
+// The finite number at the start of [first, last), by the grammar above, for readers that
+// parse in place: a pointer past it, with its value in value; nullptr when there is none or
+// it is not finite (parse the token with parse_finite_number to say why). What follows the
+// number is the caller's to check.
+const char* parse_finite_number_prefix(const char* first, const char* last, char decimal_mark, double& value);
+
 // What the readers say of a token that is not a finite number, after their "where: ":
 //   NotANumber         expected a number, found 'n/a'
 //   NonFiniteSpelling  'NaN' is not a finite number
