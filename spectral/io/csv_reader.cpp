@@ -318,7 +318,25 @@ class SpectralCsvParser {
                                          joined({header_cells_.begin() + static_cast<std::ptrdiff_t>(run_.last),
                                                  header_cells_.end()},
                                                 ", ")));
-    while (next_record()) {
+    // Without columns after the wavelengths, rows of unquoted labels and plain numbers take
+    // the reader's fast path; other rows, and rows it refuses, are read field by field.
+    const bool fast = run_.last == header_cells_.size();
+    std::vector<std::string_view> labels;
+    for (;;) {
+      if (fast) {
+        std::string_view comment;
+        while (reader_.skip_blank_or_comment_line(comment)) {
+        }
+        if (reader_.at_end()) break;
+        const auto mark = reader_.mark();
+        if (reader_.next_number_record(values_, header_cells_.size(), run_.first, &labels)) {
+          std::string name = run_.first > 0 ? std::string(labels[name_at]) : std::string();
+          labels_.push_back(name.empty() ? "line " + std::to_string(reader_.record_line()) : std::move(name));
+          continue;
+        }
+        reader_.rewind(mark);
+      }
+      if (!next_record()) break;
       const std::size_t line = reader_.record_line();
       if (fields_.size() != header_cells_.size())
         throw ParseError(source_, line,

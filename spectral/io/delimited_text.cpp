@@ -90,7 +90,8 @@ bool DelimitedTextReader::next_record(std::vector<std::string_view>& fields, con
   return true;
 }
 
-bool DelimitedTextReader::next_number_record(std::vector<double>& values, std::size_t field_count) {
+bool DelimitedTextReader::next_number_record(std::vector<double>& values, std::size_t field_count,
+                                             std::size_t leading_text_fields, std::vector<std::string_view>* leading_text) {
   const char* const begin = text_.data();
   const char* const end = begin + text_.size();
   const char* p = begin + position_;
@@ -100,12 +101,25 @@ bool DelimitedTextReader::next_number_record(std::vector<double>& values, std::s
     values.resize(values_before);
     return false;
   };
+  if (leading_text != nullptr) leading_text->clear();
   for (std::size_t field = 0;; ++field) {
     while (p < end && is_padding(*p)) ++p;
+    if (field < leading_text_fields) {
+      const char* const start = p;
+      while (p < end && *p != separator_ && *p != '\n' && *p != '"') ++p;
+      if (p == end || *p != separator_) return fail();  // quoted, or the record ends in its labels
+      if (leading_text != nullptr) leading_text->push_back(trim_blanks(std::string_view(start, static_cast<std::size_t>(p - start))));
+      ++p;
+      continue;
+    }
+    // The decimal mark of the last number first: a file of decimal commas parses each number once.
     double value = 0;
-    const char* stop = parse_finite_number_prefix(p, end, '.', value);
-    if (stop != nullptr && stop < end && *stop == ',' && separator_ != ',')
-      stop = parse_finite_number_prefix(p, end, ',', value);
+    const char* stop = parse_finite_number_prefix(p, end, decimal_mark_, value);
+    const char other_mark = decimal_mark_ == '.' ? ',' : '.';
+    if (stop != nullptr && stop < end && *stop == other_mark && separator_ != ',') {
+      stop = parse_finite_number_prefix(p, end, other_mark, value);
+      decimal_mark_ = other_mark;
+    }
     if (stop == nullptr) return fail();
     values.push_back(value);
     p = stop;

@@ -34,12 +34,14 @@ class DelimitedTextReader {
   bool at_end() const { return position_ >= text_.size(); }
 
   // The fast path of a row of numbers: reads the next record straight from the text when it
-  // has exactly field_count fields, each an unquoted number by parse_finite_number_prefix
-  // (text_input.hpp; with ',' as the decimal mark where a number stops at ',' and the
-  // separator is not ','), padded only by blanks, and appends their values to values. Returns
-  // false otherwise, consuming nothing and leaving values as it was: the caller then reads the
-  // record with next_record, which tells what is wrong.
-  bool next_number_record(std::vector<double>& values, std::size_t field_count);
+  // has exactly field_count fields, the first leading_text_fields of them unquoted text (their
+  // views, trimmed, into leading_text) and the others each an unquoted number by
+  // parse_finite_number_prefix (text_input.hpp; with ',' as the decimal mark where a number
+  // stops at ',' and the separator is not ','), padded only by blanks, and appends the
+  // numbers to values. Returns false otherwise, consuming nothing and leaving values as it
+  // was: the caller then reads the record with next_record, which tells what is wrong.
+  bool next_number_record(std::vector<double>& values, std::size_t field_count, std::size_t leading_text_fields = 0,
+                          std::vector<std::string_view>* leading_text = nullptr);
 
   // Where the reader is, to come back to (a record the caller wants to read again).
   struct Mark {
@@ -59,6 +61,7 @@ class DelimitedTextReader {
   std::size_t position_ = 0;
   std::size_t line_ = 1;  // line of position_
   std::size_t record_line_ = 0;
+  char decimal_mark_ = '.';  // of next_number_record's last number that needed a choice
   std::string_view record_text_;
   std::deque<std::string> unescaped_;  // quoted fields with "" in them, kept for the views
 };
