@@ -314,5 +314,38 @@ TEST(SceneJson, MalformedScenesThrowTheirExpectedMessage) {
       dir, [](const std::string& path) { return std::to_string(read_scene_file(path).objects.size()) + " objects"; }, 20u);
 }
 
+// An RGB material is upsampled to a reflectance: linear sRGB (0.8, 0.2, 0.1) by Jakob & Hanika
+// comes back as that sRGB under D65 (spectral_upsampling_test.cpp checks the round trip over
+// the whole cube); the same grey by every method is flat; a wrong method names the line.
+TEST(SceneJson, RgbMaterialsAreUpsampled) {
+  const auto scene_with = [](const std::string& material) {
+    return "{\n  \"lights\": [{}],\n  \"objects\": [{\"shape\": {\"sphere\": {}},\n    \"material\": " + material +
+           ",\n    \"model\": {\"type\": \"phong\"}}]\n}\n";
+  };
+  for (const char* method : {"jakob2019", "mallett2019", "smits1999"}) {
+    const Scene grey = read_scene_json(
+        scene_with(std::string("{\"rgb\": [0.5, 0.5, 0.5], \"upsampling\": \"") + method + "\"}"), "rgb.json", "");
+    const auto& r = grey.objects.at(0).material.reflectance;
+    for (const double nm : {450.0, 550.0, 650.0}) EXPECT_NEAR(r(nm), 0.5, 0.02) << method << " at " << nm;
+    EXPECT_NE(grey.objects[0].material.description.find(method), std::string::npos);
+  }
+  const Scene red = read_scene_json(scene_with("{\"rgb\": [0.8, 0.2, 0.1], \"space\": \"srgb\"}"), "rgb.json", "");
+  const auto& r = red.objects.at(0).material.reflectance;
+  EXPECT_GT(r(650.0), r(450.0));  // a red: more reflected at long wavelengths
+  for (const double nm : {380.0, 500.0, 700.0, 830.0}) {
+    EXPECT_GE(r(nm), 0.0);
+    EXPECT_LE(r(nm), 1.0);
+  }
+  try {
+    read_scene_json(scene_with("{\"rgb\": [0.8, 0.2, 0.1],\n \"upsampling\": \"magic\"}"), "rgb.json", "");
+    ADD_FAILURE() << "read without error";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.line(), 5u) << e.what();
+    EXPECT_NE(e.message().find("objects[0].material.upsampling"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(read_scene_json(scene_with("{\"rgb\": [0.8, 1.2, 0.1]}"), "rgb.json", ""), ParseError);
+  EXPECT_THROW(read_scene_json(scene_with("{\"constant\": 0.5, \"space\": \"srgb\"}"), "rgb.json", ""), ParseError);
+}
+
 }  // namespace
 }  // namespace specshade

@@ -18,6 +18,7 @@
 #include "spectral/illuminants.hpp"
 #include "spectral/reflectance_range.hpp"
 #include "spectral/sample_sets.hpp"
+#include "spectral/upsampling/upsampling.hpp"
 #include "spectral/spectral_grid.hpp"
 #include "spectral/io/spectral_file.hpp"
 #include "spectral/io/text_input.hpp"
@@ -226,6 +227,34 @@ class SceneReader {
     return v.normalized();
   }
 
+  // {"rgb": [r, g, b], "space": "srgb", "upsampling": "jakob2019"}: linear RGB in [0, 1]
+  // in the space, upsampled to a reflectance (spectral/upsampling/upsampling.hpp).
+  Material read_rgb_material(const Node& at, const Node& value) const {
+    const std::string expected = "an array of 3 numbers in [0, 1] (linear RGB)";
+    if (!value.json.is_array() || value.json.size() != 3) fail_expected(value, expected);
+    Eigen::Vector3d rgb;
+    for (std::size_t i = 0; i < 3; ++i) rgb[static_cast<Eigen::Index>(i)] = number(Node{value.json[i], value.path.index(i)}, kUnitInterval);
+    std::string space = "srgb";
+    if (const auto v = member(at, "space")) space = string(*v, "an RGB space name (srgb, rec2020, acescg, display-p3)");
+    UpsamplingMethod method = UpsamplingMethod::Jakob2019;
+    if (const auto v = member(at, "upsampling")) {
+      try {
+        method = parse_upsampling_method(string(*v, "an upsampling method (" + upsampling_method_names() + ")"));
+      } catch (const InvalidArgument& e) {
+        fail(*v, e.what());
+      }
+    }
+    Material material;
+    try {
+      material.reflectance = rgb_to_spectrum(rgb, space, method);
+    } catch (const InvalidArgument& e) {
+      fail(at, e.what());
+    }
+    material.description = "rgb " + value.json.dump() + " in " + space + " by " + to_string(method);
+    material.reflectance.set_name(material.description);
+    return material;
+  }
+
   // --- files ------------------------------------------------------------------------------
 
   std::string resolve(const std::string& name) const {
@@ -366,15 +395,24 @@ class SceneReader {
   }
 
   // <material>: {"dataset": ...}, {"file": ...} (each with an optional "column"),
-  // {"constant": ...} or {"metal": ...}.
+  // {"constant": ...}, {"metal": ...} or {"rgb": [r, g, b]} (with optional "space" and
+  // "upsampling").
   Material read_material(const Node& at) {
     if (!at.json.is_object())
-      fail_expected(at, "a material ({\"dataset\": ...}, {\"file\": ...}, {\"constant\": ...} or {\"metal\": ...})");
-    expect_keys(at, {"dataset", "file", "column", "constant", "metal"});
+      fail_expected(at, "a material ({\"dataset\": ...}, {\"file\": ...}, {\"constant\": ...}, {\"metal\": ...} or "
+                        "{\"rgb\": [r, g, b]})");
+    expect_keys(at, {"dataset", "file", "column", "constant", "metal", "rgb", "space", "upsampling"});
     const auto column = member(at, "column");
-    const auto [key, value] =
-        one_of(at, {"dataset", "file", "constant", "metal"}, "\"dataset\", \"file\", \"constant\" or \"metal\"");
+    const auto [key, value] = one_of(at, {"dataset", "file", "constant", "metal", "rgb"},
+                                     "\"dataset\", \"file\", \"constant\", \"metal\" or \"rgb\"");
+    for (const char* rgb_only : {"space", "upsampling"})
+      if (key != "rgb")
+        if (const auto v = member(at, rgb_only)) fail(*v, std::string("\"") + rgb_only + "\" applies to an \"rgb\" material only");
     Material material;
+    if (key == "rgb") {
+      no_column_with(column, key);
+      return read_rgb_material(at, value);
+    }
     if (key == "dataset") {
       const std::string name = string(value, "a dataset name");
       const std::optional<std::string> set_path = builtin_sample_set_path(name);
