@@ -60,6 +60,31 @@ if(SPECSHADE_BUILD_CLI)
   add_subdirectory(cli)
 endif()
 
+# The Python package (python/, issue 13): on by default when pybind11 (Debian's pybind11-dev)
+# and Python's headers (python3-dev) are found. Debian's own interpreter unless
+# -DPython3_EXECUTABLE=... says otherwise: the package installs into Debian's dist-packages and
+# its tests need Debian's numpy (a pyenv python3 earlier on PATH has none). pybind11 2.10 reads
+# PYTHON_EXECUTABLE in its old mode; it is set to the same interpreter.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the specshade package")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+if(Python3_FOUND AND NOT DEFINED PYTHON_EXECUTABLE)
+  set(PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE FILEPATH "Python interpreter (pybind11's name)")
+endif()
+find_package(pybind11 CONFIG QUIET)
+if(Python3_FOUND AND pybind11_FOUND)
+  set(specshade_python_default ON)
+else()
+  set(specshade_python_default OFF)
+  message(STATUS "specshade: the Python package is off (needs pybind11-dev and python3-dev; "
+                 "pybind11 found: ${pybind11_FOUND}, Python3 development files found: ${Python3_FOUND})")
+endif()
+option(SPECSHADE_BUILD_PYTHON "Build the Python package specshade (python/)" ${specshade_python_default})
+if(SPECSHADE_BUILD_PYTHON AND NOT (Python3_FOUND AND pybind11_FOUND))
+  message(FATAL_ERROR "SPECSHADE_BUILD_PYTHON=ON needs pybind11 (pybind11-dev) and Python 3 with its headers (python3-dev)")
+endif()
+
 if(SPECSHADE_BUILD_TESTS)
   include(CTest)
   if(BUILD_TESTING)
@@ -68,6 +93,9 @@ if(SPECSHADE_BUILD_TESTS)
 endif()
 if(SPECSHADE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(SPECSHADE_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 include(cmake/SpecshadeInstall.cmake)

@@ -87,7 +87,8 @@ void BM_Upsampling_Jakob2019TableGeneration(benchmark::State& state) {
   }
   state.counters["resolution"] = static_cast<double>(options.resolution);
 }
-BENCHMARK(BM_Upsampling_Jakob2019TableGeneration)->Arg(16)->Arg(Jakob2019Options{}.resolution)->Unit(benchmark::kMillisecond)->Iterations(1);
+// Wall time: the three blocks are fitted on three threads.
+BENCHMARK(BM_Upsampling_Jakob2019TableGeneration)->Arg(16)->Arg(24)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
 void BM_Upsampling_Mallett2019(benchmark::State& state) {
   const std::vector<Eigen::Vector3d> rgb = random_rgb(4096);

@@ -15,6 +15,7 @@
 #include "cli/output_paths.hpp"
 #include "analysis/atlas.hpp"
 #include "analysis/cosine_lobe_fit.hpp"
+#include "analysis/upsampling_cost.hpp"
 #include "report/html_report.hpp"
 #include "spectral/illuminants.hpp"
 #include "spectral/quality/colour_fidelity_index.hpp"
@@ -71,7 +72,7 @@ Command add_atlas_command(CLI::App& app) {
             if (!std::filesystem::is_directory(o->out)) throw Error(o->out + ": cannot create the output directory: " + ec.message());
             const auto metals = default_atlas_metals();
             const auto illuminants = default_atlas_illuminants();
-            Progress progress(err, 4);
+            Progress progress(err, 5);
 
             progress.step("metal Fresnel terms by incidence angle");
             const auto curves = metal_fresnel_atlas(metals, illuminants, o->step_deg);
@@ -83,6 +84,8 @@ Command add_atlas_command(CLI::App& app) {
             const std::vector<BeckmannLobe> lobe_list(lobes.begin(), lobes.end());
             const std::vector<CosineLobeFit> fits{fit_cosine_lobe(CosinePowerForm::HalfVector, 0.1, lobe_list, "Au", "E"),
                                                   fit_cosine_lobe(CosinePowerForm::MirrorDirection, 0.1, lobe_list, "Au", "E")};
+            progress.step("upsampled RGB against measured spectra under other lights");
+            const auto upsampling = upsampling_cost();
             progress.step("writing the report");
 
             HtmlReport report("specshade atlas: the paper's approximations, measured");
@@ -159,6 +162,39 @@ Command add_atlas_command(CLI::App& app) {
                 patch_rows.push_back({e.patch, e.illuminant, n3(e.delta_E00_unadapted), n3(e.delta_E00_adapted)});
             report.add_table({"patch", "illuminant", "unadapted", "adapted"}, patch_rows);
 
+            report.add_heading("RGB assets under other lights: what spectral upsampling costs");
+            report.add_paragraph(
+                "Each measured reflectance reduced to its linear sRGB under D65 (what a texture holds), upsampled back "
+                "to a spectrum (Jakob & Hanika 2019, Mallett & Yuksel 2019, Smits 1999), and compared with the measured "
+                "spectrum under each light: ΔE00, CIE 1931 2°, 360–830 nm at 1 nm. Colours outside the sRGB cube are "
+                "clipped first (the 'clipped' column), so D65 is the round-trip floor.");
+            {
+              std::map<std::string, SvgSeries> mean_by_method;
+              const auto lights = upsampling_cost_illuminant_names();
+              std::vector<std::vector<std::string>> cost_rows;
+              for (const auto& r : upsampling)
+                if (r.set == "colorchecker") {
+                  auto& series = mean_by_method[r.method];
+                  series.name = r.method;
+                  series.x.push_back(static_cast<double>(series.x.size()));
+                  series.y.push_back(r.dE00_mean);
+                }
+              for (const auto& r : upsampling)
+                cost_rows.push_back({r.set, r.method, r.illuminant, std::to_string(r.clipped) + " / " + std::to_string(r.samples),
+                                     n3(r.dE00_mean), n3(r.dE00_p95), n3(r.dE00_max)});
+              std::vector<SvgSeries> series;
+              for (auto& [name, s] : mean_by_method) series.push_back(s);
+              SvgAxes axes;
+              std::string order;
+              for (std::size_t i = 0; i < lights.size(); ++i) order += (i ? ", " : "") + std::to_string(i) + " " + lights[i];
+              axes.title = "ColorChecker: mean ΔE00 of the upsampled sRGB by light";
+              axes.x_label = "light (" + order + ")";
+              axes.y_label = "mean ΔE00";
+              axes.width = 900;
+              report.add_svg(svg_line_plot(series, axes));
+              report.add_table({"set", "method", "light", "clipped / samples", "ΔE00 mean", "p95", "max"}, cost_rows);
+            }
+
             report.add_heading("Eq. (15) and (16) fitted to eq. (12)");
             report.add_paragraph("Levenberg–Marquardt in CIELAB over a gold sphere lit by the main light of fig. 10, "
                                  "target eq. (12) with m1 = 0.1, m2 = 0.4, d = 0.1 and eq. (14) weights.");
@@ -170,6 +206,7 @@ Command add_atlas_command(CLI::App& app) {
             report.write((std::filesystem::path(o->out) / "index.html").string());
             write_file_atomically((std::filesystem::path(o->out) / "fresnel_curves.csv").string(), to_csv(curves));
             write_file_atomically((std::filesystem::path(o->out) / "white_light.csv").string(), to_csv(white_light));
+            write_file_atomically((std::filesystem::path(o->out) / "upsampling_cost.csv").string(), to_csv(upsampling));
 
             if (!o->json.empty()) {
               nlohmann::json j;
@@ -181,6 +218,16 @@ Command add_atlas_command(CLI::App& app) {
                                                   {"mean_adapted", s.mean_adapted}, {"max_adapted", s.max_adapted},
                                                   {"CRI_Ra", rendering[s.illuminant].first},
                                                   {"CFI_Rf", rendering[s.illuminant].second}};
+              j["upsampling_cost"] = nlohmann::json::array();
+              for (const auto& r : upsampling)
+                j["upsampling_cost"].push_back({{"set", r.set},
+                                                {"method", r.method},
+                                                {"illuminant", r.illuminant},
+                                                {"samples", r.samples},
+                                                {"clipped", r.clipped},
+                                                {"dE00_mean", r.dE00_mean},
+                                                {"dE00_p95", r.dE00_p95},
+                                                {"dE00_max", r.dE00_max}});
               for (const auto& f : fits)
                 j["cosine_fit"][f.form] = {{"a", f.a}, {"exponent", f.exponent}, {"rms_residual", f.rms_residual},
                                            {"mean_dE00", f.mean_delta_E00}, {"max_dE00", f.max_delta_E00}};

@@ -202,6 +202,12 @@ Command add_image_command(CLI::App& app) {
   sub->add_flag("--half", o->half, "Write the EXR as half floats (default: 32-bit float)");
   sub->add_flag("-q,--quiet", o->quiet, "No progress or summary on standard error");
   add_colour_options(*sub, o->colour);
+  // What the shared options mean for an image (pixels, not sample files).
+  sub->remove_option(sub->get_option("--layout"));
+  sub->get_option("--emissive")
+      ->description("Pixels are radiances: integrate without an illuminant (an equal-energy value 1 gives Y = 100), not "
+                    "normalised per pixel");
+  sub->get_option("--scale")->description("Multiply every pixel value by FACTOR (after the ENVI reflectance scale factor)");
   return {sub, [o](std::ostream& out, std::ostream& err) {
             check_output_file("-o", o->output);
             if (!o->png.empty()) check_output_file("--png", o->png);
@@ -258,6 +264,7 @@ Command add_image_command(CLI::App& app) {
                 err << "specshade image: " << 10 * tenths << " % (" << y1 << " of " << H << " lines)\n" << std::flush;
               }
             }
+            const double convert_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             write_exr_rgb(o->output, image, o->half ? ExrPixelType::Half : ExrPixelType::Float, [&] {
               const RGBColourSpace& space = rgb_colour_space(settings.space);
               return Chromaticities{space.primary_red_xy, space.primary_green_xy, space.primary_blue_xy, space.white_xy};
@@ -283,8 +290,10 @@ Command add_image_command(CLI::App& app) {
             }
             const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             if (!o->quiet) {
-              err << fmt::format("specshade image: {} × {} × {} bands ({:g}-{:g} nm, {}) in {:.3g} s", W, H, B, wl.front(),
-                                 wl.back(), source->description(), seconds);
+              err << fmt::format("specshade image: {} × {} × {} bands ({:g}-{:g} nm, {}) in {:.3g} s (reading and converting "
+                                 "{:.3g} s, writing {:.3g} s)",
+                                 W, H, B, wl.front(), wl.back(), source->description(), seconds, convert_seconds,
+                                 seconds - convert_seconds);
               if (display) err << fmt::format("; {} pixels outside the sRGB display's gamut", out_of_gamut);
               err << "\n";
             }

@@ -78,6 +78,13 @@ add_test(NAME cli_atlas_colour_rendering
          COMMAND python3 -c "import json,sys; r=json.load(open(sys.argv[1]))['white_light']['F11']; assert abs(r['CRI_Ra']-82.83)<0.01 and abs(r['CFI_Rf']-80.15)<0.01, r"
                  ${CMAKE_CURRENT_BINARY_DIR}/atlas_metrics.json)
 set_tests_properties(cli_atlas_colour_rendering PROPERTIES FIXTURES_REQUIRED atlas_report)
+# The atlas's upsampling cost: every set x method x light; under D65 (the light the sRGB was
+# taken under) Jakob & Hanika round-trips all but the clipped samples (p95 below 0.01), and
+# every method drifts under A.
+add_test(NAME cli_atlas_upsampling_cost
+         COMMAND python3 -c "import json,sys; rows=json.load(open(sys.argv[1]))['upsampling_cost']; r={(x['set'],x['method'],x['illuminant']):x for x in rows}; assert len(rows)==4*3*15, len(rows); assert r[('colorchecker','jakob2019','D65')]['dE00_p95']<0.01; assert all(r[('colorchecker',m,'A')]['dE00_mean']>r[('colorchecker',m,'D65')]['dE00_mean'] for m in ('jakob2019','mallett2019','smits1999'))"
+                 ${CMAKE_CURRENT_BINARY_DIR}/atlas_metrics.json)
+set_tests_properties(cli_atlas_upsampling_cost PROPERTIES FIXTURES_REQUIRED atlas_report)
 add_test(NAME cli_atlas_renders_in_chromium
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh ${CMAKE_CURRENT_BINARY_DIR}/atlas/index.html)
 set_tests_properties(cli_atlas_renders_in_chromium PROPERTIES FIXTURES_REQUIRED atlas_report)

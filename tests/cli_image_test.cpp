@@ -142,6 +142,36 @@ TEST_F(CliImage, EmissiveIsColourBeforeItsNormalisation) {
   }
 }
 
+TEST_F(CliImage, EmissiveRgbIsAdaptedFromTheIlluminantsWhite) {
+  // With --adaptation, `colour --emissive` adapts from the illuminant's white (here A) to the
+  // space's; `image --emissive` does the same to the unnormalised XYZ: RGB = colour's · Y / 100.
+  const std::string cube = chart();
+  const std::vector<std::string> options{"--emissive", "--illuminant", "A", "--adaptation", "bradford"};
+  std::vector<std::string> xyz_args{"image", cube, "-o", path("y.exr"), "--space", "xyz", "--illuminant", "A", "--emissive"};
+  ASSERT_EQ(test_support::run_cli(xyz_args).status, 0);
+  std::vector<std::string> rgb_args{"image", cube, "-o", path("rgb.exr")};
+  rgb_args.insert(rgb_args.end(), options.begin(), options.end());
+  ASSERT_EQ(test_support::run_cli(rgb_args).status, 0);
+  const Colours c = colour_of_chart(options);
+  const ExrRgbImage Y = read_exr_rgb(path("y.exr")), rgb = read_exr_rgb(path("rgb.exr"));
+  for (int patch = 0; patch < 24; ++patch) {
+    const double scale = Y.image.at(patch % 6, patch / 6).y();  // Y / 100 of the raw radiance
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(rgb.image.at(patch % 6, patch / 6)[k], c.RGB[static_cast<std::size_t>(patch)][k] * scale, 1e-5 * scale)
+          << patch;
+  }
+}
+
+TEST_F(CliImage, ScaleMultipliesEveryPixel) {
+  const std::string cube = chart();
+  ASSERT_EQ(test_support::run_cli({"image", cube, "-o", path("s1.exr")}).status, 0);
+  ASSERT_EQ(test_support::run_cli({"image", cube, "-o", path("s2.exr"), "--scale", "0.5"}).status, 0);
+  const ExrRgbImage a = read_exr_rgb(path("s1.exr")), b = read_exr_rgb(path("s2.exr"));
+  for (int patch = 0; patch < 24; ++patch)
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(b.image.at(patch % 6, patch / 6)[k], 0.5 * a.image.at(patch % 6, patch / 6)[k], 1e-7) << patch;
+}
+
 TEST_F(CliImage, SpectralExrInputGivesTheSameColours) {
   const auto chart_values = colorchecker_chart();
   SpectralImage spectral(6, 4, chart_values.wavelength_nm);
@@ -182,8 +212,11 @@ TEST_F(CliImage, ProgressForLargeCubes) {
   const std::string cube = write_envi_cube(dir_.root(), "big", big, f);
   const auto r = test_support::run_cli({"image", cube, "-o", path("big.exr"), "--space", "xyz"});
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.err.find("specshade image: 10 % ("), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("specshade image: 90 % ("), std::string::npos) << r.err;
+  // 16 MB strips of 62 lines: a report at each strip that crosses a tenth (20, 40, 70, 90 %).
+  std::size_t reports = 0;
+  for (std::size_t at = r.err.find(" % ("); at != std::string::npos; at = r.err.find(" % (", at + 1)) ++reports;
+  EXPECT_GE(reports, 3u) << r.err;
+  EXPECT_NE(r.err.find("specshade image: 90 % (248 of 256 lines)"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("2048 × 256 × 33 bands (400-720 nm, ENVI bsq uint8, reflectance scale factor 254)"), std::string::npos)
       << r.err;
   const auto quiet = test_support::run_cli({"image", cube, "-o", path("big.exr"), "--space", "xyz", "-q"});
@@ -214,13 +247,13 @@ TEST_F(CliImage, ErrorsBeforeAnythingIsWritten) {
   std::filesystem::copy_file(dir_.root() / "chart", dir_.root() / "nowl");
   r = test_support::run_cli({"image", path("nowl.hdr"), "-o", path("out.exr")});
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find(path("nowl.hdr") + ":0: no 'wavelength = { ... }' list"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(path("nowl.hdr") + ": no 'wavelength = { ... }' list"), std::string::npos) << r.err;
   // A NaN pixel names its position; no output is left.
   auto values = colorchecker_chart();
-  values.values[(1 * 6 + 2) * 41 + 40] = std::numeric_limits<double>::infinity();
+  values.values[(1 * 6 + 2) * 36 + 35] = std::numeric_limits<double>::infinity();
   r = test_support::run_cli({"image", write_envi_cube(dir_.root(), "inf", values, {}), "-o", path("out.exr")});
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find("pixel x = 2, y = 1, band 40 (780 nm): inf is not a finite value"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("pixel x = 2, y = 1, band 35 (730 nm): inf is not a finite value"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(path("out.exr")));
   // Several illuminants: one image has one.
   r = test_support::run_cli({"image", cube, "-o", path("out.exr"), "--illuminant", "D65,A"});

@@ -36,7 +36,7 @@ TEST(Datasets, EmbeddedEqualsFilesInData) {
 TEST(Datasets, EveryDatasetParsesAndCitesItsSource) {
   for (const auto& path : dataset_paths()) {
     const SpectralTable& table = dataset(path);
-    EXPECT_GT(table.distributions.size(), 10u) << path;
+    EXPECT_GE(table.distributions.size(), 10u) << path;  // Smits (1999) has 10 bins
     EXPECT_TRUE(table.metadata_value("citation").has_value()) << path;
     EXPECT_TRUE(table.metadata_value("licence").has_value()) << path;
     EXPECT_TRUE(table.metadata_value("kind").has_value()) << path;

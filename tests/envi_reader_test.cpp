@@ -1,6 +1,6 @@
 // ENVI cubes (spectral/io/envi_reader.hpp). The cubes are written by the tests
 // (envi_test_cube.hpp): the ColorChecker's BabelColor average spectra (data/reflectances/
-// colorchecker_babelcolor_avg.csv, 380-780 nm at 10 nm, 41 bands) as a 6 × 4 chart, in every
+// colorchecker_babelcolor_avg.csv, 380-730 nm at 10 nm, 36 bands) as a 6 × 4 chart, in every
 // interleave, data type and byte order; read back, they equal what was written to the type's
 // precision. One cube is cross-checked against Spectral Python (python3-spectral), the
 // reference implementation of the format's rules in Python.
@@ -63,7 +63,7 @@ TEST_P(EnviRoundTrip, ChartReadsBackToTheTypesPrecision) {
   EnviReader reader(hdr);
   EXPECT_EQ(reader.width(), 6u);
   EXPECT_EQ(reader.height(), 4u);
-  ASSERT_EQ(reader.band_count(), 41u);
+  ASSERT_EQ(reader.band_count(), 36u);
   EXPECT_EQ(reader.header().interleave, interleave);
   EXPECT_EQ(reader.header().wavelength_nm, chart.wavelength_nm);
   EXPECT_EQ(reader.header().description, "specshade test cube chart");
@@ -82,10 +82,10 @@ TEST_P(EnviRoundTrip, ChartReadsBackToTheTypesPrecision) {
   for (std::size_t rows : {1u, 3u}) {
     for (std::size_t y0 = 0; y0 < 4; y0 += rows) {
       const std::size_t y1 = std::min<std::size_t>(4, y0 + rows);
-      std::vector<float> strip((y1 - y0) * 6 * 41);
+      std::vector<float> strip((y1 - y0) * 6 * 36);
       reader.read_rows(y0, y1, strip);
       for (std::size_t i = 0; i < strip.size(); ++i)
-        ASSERT_EQ(strip[i], static_cast<float>(values[y0 * 6 * 41 + i])) << "rows " << y0 << "-" << y1 << " value " << i;
+        ASSERT_EQ(strip[i], static_cast<float>(values[y0 * 6 * 36 + i])) << "rows " << y0 << "-" << y1 << " value " << i;
     }
   }
 }
@@ -113,11 +113,11 @@ TEST(EnviReader, MicrometresAreConvertedToNanometres) {
   const EnviHeader h = read_envi_header(write_envi_cube(dir.root(), "um", chart, f));
   EXPECT_TRUE(h.wavelengths_were_micrometres);
   EXPECT_EQ(h.wavelength_units, "Micrometers");
-  ASSERT_EQ(h.wavelength_nm.size(), 41u);
-  for (std::size_t b = 0; b < 41; ++b) EXPECT_NEAR(h.wavelength_nm[b], chart.wavelength_nm[b], 1e-9);
+  ASSERT_EQ(h.wavelength_nm.size(), 36u);
+  for (std::size_t b = 0; b < 36; ++b) EXPECT_NEAR(h.wavelength_nm[b], chart.wavelength_nm[b], 1e-9);
   // Without units, values below 100 are µm and others nm.
   f.write_units = false;
-  EXPECT_NEAR(read_envi_header(write_envi_cube(dir.root(), "bare_um", chart, f)).wavelength_nm.back(), 780.0, 1e-9);
+  EXPECT_NEAR(read_envi_header(write_envi_cube(dir.root(), "bare_um", chart, f)).wavelength_nm.back(), 730.0, 1e-9);
   f.micrometres = false;
   const EnviHeader nm = read_envi_header(write_envi_cube(dir.root(), "bare_nm", chart, f));
   EXPECT_FALSE(nm.wavelengths_were_micrometres);
@@ -146,7 +146,7 @@ TEST(EnviReader, DataFileFoundLikeSpectralPython) {
         << e.what();
   }
   // The data file may be named explicitly.
-  EXPECT_EQ(EnviReader(hdr, (dir.root() / "wrong.bil").string()).band_count(), 41u);
+  EXPECT_EQ(EnviReader(hdr, (dir.root() / "wrong.bil").string()).band_count(), 36u);
 }
 
 TEST(EnviReader, ShortDataFileNamesTheSizes) {
@@ -154,30 +154,30 @@ TEST(EnviReader, ShortDataFileNamesTheSizes) {
   CubeFormat f;
   f.header_offset = 10;
   const std::string hdr = write_envi_cube(dir.root(), "short", colorchecker_chart(), f);
-  std::filesystem::resize_file(dir.root() / "short", 10 + 6 * 4 * 41 * 4 - 1);
+  std::filesystem::resize_file(dir.root() / "short", 10 + 6 * 4 * 36 * 4 - 1);
   try {
     EnviReader reader(hdr);
     FAIL() << "no error";
   } catch (const ParseError& e) {
     EXPECT_EQ(e.file(), (dir.root() / "short").string());
     EXPECT_EQ(e.line(), 0u);
-    // 10 + 6 × 4 × 41 × 4 = 3946 bytes needed.
-    EXPECT_EQ(e.message(), "the data file has 3945 bytes; expected at least 3946 (header offset 10 + samples 6 × lines 4 × "
-                           "bands 41 × 4 bytes of data type 4)");
+    // 10 + 6 × 4 × 36 × 4 = 3466 bytes needed.
+    EXPECT_EQ(e.message(), "the data file has 3465 bytes; expected at least 3466 (header offset 10 + samples 6 × lines 4 × "
+                           "bands 36 × 4 bytes of data type 4)");
   }
 }
 
 TEST(EnviReader, NanPixelIsRefusedWithItsPosition) {
   test_support::TemporaryDirectory dir;
   TestCube chart = colorchecker_chart();
-  chart.values[(2 * 6 + 5) * 41 + 7] = std::numeric_limits<double>::quiet_NaN();  // x 5, y 2, band 7 (450 nm)
+  chart.values[(2 * 6 + 5) * 36 + 7] = std::numeric_limits<double>::quiet_NaN();  // x 5, y 2, band 7 (450 nm)
   for (const auto il : {EnviInterleave::BSQ, EnviInterleave::BIL, EnviInterleave::BIP}) {
     CubeFormat f;
     f.interleave = il;
     EnviReader reader(write_envi_cube(dir.root(), "nan" + to_string(il), chart, f));
-    std::vector<float> rows01(2 * 6 * 41);
+    std::vector<float> rows01(2 * 6 * 36);
     reader.read_rows(0, 2, rows01);  // the strips before it read
-    std::vector<float> row2(6 * 41);
+    std::vector<float> row2(6 * 36);
     try {
       reader.read_rows(2, 3, row2);
       FAIL() << "no error";
@@ -192,7 +192,7 @@ TEST(EnviReader, NanPixelIsRefusedWithItsPosition) {
 TEST(EnviReader, ReadRowsChecksItsArguments) {
   test_support::TemporaryDirectory dir;
   EnviReader reader(write_envi_cube(dir.root(), "args", colorchecker_chart(), {}));
-  std::vector<float> v(6 * 41);
+  std::vector<float> v(6 * 36);
   EXPECT_THROW(reader.read_rows(0, 2, v), InvalidArgument);  // buffer of one row for two
   EXPECT_THROW(reader.read_rows(3, 5, v), InvalidArgument);  // beyond the 4 lines
   EXPECT_THROW(reader.read_rows(1, 1, v), InvalidArgument);  // empty range
@@ -320,7 +320,7 @@ TEST(EnviReader, AgreesWithSpectralPython) {
                              "'); np.asarray(img.bands.centers, dtype='<f8').tofile('" + out + ".wl')";
   ASSERT_EQ(std::system((python + " -I -c \"" + script + "\"").c_str()), 0);
   std::ifstream in(out, std::ios::binary);
-  std::vector<double> spy(6 * 4 * 41);
+  std::vector<double> spy(6 * 4 * 36);
   in.read(reinterpret_cast<char*>(spy.data()), static_cast<std::streamsize>(spy.size() * 8));
   ASSERT_TRUE(in) << "Spectral Python wrote fewer values";
   EnviReader reader(hdr);
@@ -329,10 +329,10 @@ TEST(EnviReader, AgreesWithSpectralPython) {
   // divide the int16 by the scale in double.
   for (std::size_t i = 0; i < ours.size(); ++i) ASSERT_EQ(ours[i], spy[i]) << i;
   std::ifstream wl_in(out + ".wl", std::ios::binary);
-  std::vector<double> wl_um(41);
-  wl_in.read(reinterpret_cast<char*>(wl_um.data()), 41 * 8);
+  std::vector<double> wl_um(36);
+  wl_in.read(reinterpret_cast<char*>(wl_um.data()), 36 * 8);
   ASSERT_TRUE(wl_in);
-  for (std::size_t b = 0; b < 41; ++b) EXPECT_NEAR(reader.header().wavelength_nm[b], wl_um[b] * 1000.0, 1e-9);
+  for (std::size_t b = 0; b < 36; ++b) EXPECT_NEAR(reader.header().wavelength_nm[b], wl_um[b] * 1000.0, 1e-9);
 }
 
 }  // namespace

@@ -3,7 +3,7 @@
 // Rendering with sRGB Reflectance", EGSR 2019 (DL-only / industry track),
 // doi:10.2312/SR.20191216: three basis reflectances B_r, B_g, B_b, each in [0, 1], summing to
 // 1 at every wavelength, whose sRGB (under D65) are the primaries. A linear sRGB triple c in
-// [0, 1]³ becomes the reflectance c_r B_r + c_g B_g + c_b B_b (the paper's eq. (1)), which is
+// [0, 1]³ becomes the reflectance c_r B_r + c_g B_g + c_b B_b (the paper's decomposition), which is
 // in [0, 1] too (a convex combination of 0 and the bases at each wavelength). White maps to
 // R ≡ 1.
 //

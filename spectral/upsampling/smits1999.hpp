@@ -4,7 +4,7 @@
 // red, green, blue) on 10 bins over 380-720 nm; an RGB triple is its smallest component times
 // white, plus the difference of the middle and the smallest times the secondary (cyan, magenta
 // or yellow) made of the two larger components, plus the difference of the largest and the
-// middle times the primary of the largest (the paper's §3 algorithm). So white (1, 1, 1) is the
+// middle times the primary of the largest (the paper's algorithm). So white (1, 1, 1) is the
 // white basis, ~1 everywhere (0.9992-1.0000), and grey is a scaled white.
 //
 // The bases are those of data/upsampling/smits1999_basis.csv (bin centres 380, 417.8, ..., 720

@@ -14,8 +14,9 @@
 // standard illuminant; it was chosen as the chromaticity of CIE daylight near 6000 K (Academy
 // TB-2018-001), so its spectrum here is the CIE daylight of that chromaticity
 // (sd_CIE_illuminant_D_series, CIE 015:2018 eqs. 4.10-4.11, 5 nm interpolated linearly).
-// The integrated white of that spectrum is within 1e-4 in xy of the ACES white; the matrix
-// uses the integrated one.
+// The integrated whites are (0.312727, 0.329023) for D65 (3.6e-5 from the nominal
+// (0.3127, 0.3290)) and (0.321661, 0.337539) for ACEScg (1.3e-4 from (0.32168, 0.33767)); the
+// matrices use the integrated ones.
 
 #include <Eigen/Core>
 #include <string>

@@ -1,0 +1,186 @@
+"""specshade: spectral colorimetry from Python, computed by specshade's C++ library.
+
+numpy arrays in and out; spectra and colours have their bands / components on the last axis
+(colour-science's convention) and any leading shape, e.g. an image (H, W, bands) gives
+(H, W, 3). Inputs are float32 or float64; a C-contiguous input is used in place, any other
+(a slice, a transposed view) is copied once to C order first. Results are float64.
+XYZ is on the scale of ``specshade colour``: the perfect diffuser has Y = 100.
+Invalid input (wrong dtype or shape, NaN, negative wavelengths, an unknown name) raises
+ValueError with the library's message. Loops over the data run without the GIL.
+
+Example
+-------
+>>> import specshade
+>>> wavelengths, values, labels = specshade.dataset("colorchecker")
+>>> XYZ = specshade.spectra_to_XYZ(values, wavelengths)          # (24, 3), D65, CIE 1931 2°
+>>> Lab = specshade.XYZ_to_Lab(XYZ)                               # white: D65
+>>> specshade.delta_E(Lab[0], Lab[1])                             # CIEDE2000
+"""
+
+import json as _json
+import os as _os
+
+from . import _specshade
+
+__all__ = [
+    "spectra_to_XYZ",
+    "XYZ_to_xy",
+    "XYZ_to_Lab",
+    "delta_E",
+    "illuminant",
+    "illuminant_names",
+    "dataset",
+    "dataset_names",
+    "render",
+]
+
+
+def spectra_to_XYZ(values, wavelengths, illuminant="D65", observer="cie1931-2", method="astm-e308",
+                   interval=None, range_nm=None):
+    """CIE XYZ tristimulus values of reflectance (or transmittance) spectra.
+
+    Parameters
+    ----------
+    values : numpy.ndarray, float32 or float64, shape (..., bands)
+        Spectral reflectance factors (1 = the perfect diffuser), bands on the last axis.
+        Copied once if not C-contiguous; float32 is widened to float64 in blocks.
+    wavelengths : array_like, shape (bands,)
+        The bands' wavelengths in nm, positive and strictly increasing (integers accepted).
+        Spectra are interpolated onto the computation's grid as the library does for files:
+        Sprague on uniform grids of >= 6 bands, else a cubic spline; constant extrapolation
+        (CIE 167) outside their range.
+    illuminant : str or (wavelengths_nm, values)
+        A name of :func:`illuminant` ("D65", "A", "F2", "D5000", "BB3000", ...) or a relative
+        spectral power distribution.
+    observer : str
+        "cie1931-2" (CIE 1931 2°) or "cie1964-10" (CIE 1964 10°).
+    method : str
+        "astm-e308" (ASTM E308-15; intervals 1, 5, 10, 20 nm) or "integration".
+    interval : float, optional
+        Computation interval in nm; default 5 nm (as ``specshade colour``).
+    range_nm : (float, float), optional
+        Computation range (start, end) in nm; default (360, 780) (as ``specshade colour``).
+
+    Returns
+    -------
+    numpy.ndarray, float64, shape (..., 3)
+        XYZ with the perfect diffuser under the illuminant at Y = 100.
+
+    Example
+    -------
+    >>> w, R, labels = specshade.dataset("colorchecker")
+    >>> specshade.spectra_to_XYZ(R[:1], w)       # dark skin under D65
+    array([[11.147..., 10.072...,  6.804...]])
+    """
+    return _specshade.spectra_to_XYZ(values, wavelengths, illuminant, observer, method, interval,
+                                     None if range_nm is None else tuple(range_nm))
+
+
+def XYZ_to_xy(XYZ, black_xy=None):
+    """CIE 1931 chromaticity coordinates xy of XYZ (any scale).
+
+    XYZ: float32 or float64, shape (..., 3) (copied if not C-contiguous). black_xy: the
+    chromaticity returned for XYZ = 0 (default D65, (0.3127, 0.3290)).
+    Returns float64, shape (..., 2).
+
+    Example
+    -------
+    >>> specshade.XYZ_to_xy(numpy.array([95.047, 100.0, 108.883]))
+    array([0.3127..., 0.3290...])
+    """
+    return _specshade.XYZ_to_xy(XYZ, None if black_xy is None else tuple(black_xy))
+
+
+def XYZ_to_Lab(XYZ, white=None):
+    """CIE 1976 L*a*b* of XYZ relative to a white.
+
+    XYZ: float32 or float64, shape (..., 3), on the scale of spectra_to_XYZ (Y = 100 for the
+    perfect diffuser; copied if not C-contiguous). white: the reference white as chromaticity
+    xy (2 values; its XYZ then has Y = 100) or as XYZ on the same scale as XYZ (3 values);
+    default D65 xy (0.3127, 0.3290). Returns float64 (..., 3): L* in 0-100, a*, b*.
+
+    Example
+    -------
+    >>> specshade.XYZ_to_Lab(numpy.array([20.0, 20.0, 20.0]), white=(100.0, 100.0, 100.0))
+    array([51.837...,  0.,  0.])
+    """
+    return _specshade.XYZ_to_Lab(XYZ, white)
+
+
+def delta_E(Lab1, Lab2, method="cie2000"):
+    """Colour difference ΔE between L*a*b* colours.
+
+    Lab1, Lab2: float32 or float64, shape (..., 3), broadcast against each other (one
+    reference against many colours). Lab1 is the reference (the standard) for the asymmetric
+    formulas. method: "cie1976", "cie1994" (graphic arts), "cie2000" (CIEDE2000, k_L = k_C =
+    k_H = 1) or "cmc" (l:c = 2:1); colour-science's spellings ("CIE 2000", "CMC") are accepted.
+    Returns float64 of the broadcast leading shape (ΔE units).
+
+    Example
+    -------
+    >>> specshade.delta_E([50.0, 2.6772, -79.7751], [50.0, 0.0, -82.7485])   # Sharma pair 1
+    array(2.0424...)
+    """
+    return _specshade.delta_E(Lab1, Lab2, method)
+
+
+def illuminant(name):
+    """Relative spectral power distribution of a named illuminant.
+
+    name: "A", "C", "D50", "D65", "E", "F1".."F12", "FL3.1".., "LED-B1".., "D<kelvin>",
+    "BB<kelvin>", ... (any case; :func:`illuminant_names` lists the tabulated ones).
+    Returns (wavelengths in nm, values), two float64 arrays of shape (n,).
+
+    Example
+    -------
+    >>> w, S = specshade.illuminant("D65")
+    """
+    return _specshade.illuminant(name)
+
+
+def illuminant_names():
+    """The tabulated illuminant names (not the D<kelvin> and BB<kelvin> families)."""
+    return _specshade.illuminant_names()
+
+
+def dataset(name):
+    """A dataset shipped with specshade.
+
+    name: a built-in sample set ("colorchecker" (BabelColor average), "colorchecker-ohta",
+    "cri-tcs", "cie224-ces") or a data path of :func:`dataset_names`
+    ("cmfs/cie1931_xyz_2deg.csv", ...). Returns (wavelengths in nm (n,), values
+    (samples, n) float64 with bands on the last axis, labels: list of str).
+
+    Example
+    -------
+    >>> w, R, labels = specshade.dataset("colorchecker")
+    >>> R.shape, labels[0]
+    ((24, 36), 'dark_skin')
+    """
+    return _specshade.dataset(name)
+
+
+def dataset_names():
+    """Names accepted by :func:`dataset`: the built-in sample sets, then the data paths."""
+    return _specshade.dataset_names()
+
+
+def render(scene, path="exact", width=None, height=None):
+    """Render a scene as ``specshade render`` does, into an array.
+
+    scene: a scene file (str or path-like; shading/SCENES.md describes the JSON format; file
+    names inside it resolve against its folder) or a dict in the same format (file names then
+    resolve against the working directory). path: "exact" (the 1 nm spectral answer from
+    per-scene integrals), "spectral", "rgb" (the paper's shortcut) or "auto". width, height:
+    override the scene's frame size in pixels (the view keeps its width in scene units).
+    Returns the linear CIE 1931 RGB image, float32 of shape (height, width, 3), top row first.
+
+    Example
+    -------
+    >>> img = specshade.render("data/scenes/paper_colours_under_A.json", width=128, height=80)
+    >>> img.shape
+    (80, 128, 3)
+    """
+    if isinstance(scene, dict):
+        return _specshade.render(_json.dumps(scene), True, path, width, height)
+    return _specshade.render(_os.fspath(scene), False, path, width, height)
