@@ -27,6 +27,8 @@ __all__ = [
     "XYZ_to_xy",
     "XYZ_to_Lab",
     "delta_E",
+    "XYZ_to_RGB",
+    "rgb_to_spectra",
     "illuminant",
     "illuminant_names",
     "dataset",
@@ -122,6 +124,43 @@ def delta_E(Lab1, Lab2, method="cie2000"):
     array(2.0424...)
     """
     return _specshade.delta_E(Lab1, Lab2, method)
+
+
+def XYZ_to_RGB(XYZ, space="srgb", illuminant_white=None, adaptation="bradford"):
+    """Linear RGB of XYZ in an RGB colour space.
+
+    XYZ: float32 or float64, shape (..., 3), on the scale of spectra_to_XYZ (the perfect
+    diffuser at Y = 100). space: "srgb", "rec709", "display-p3", "rec2020", "acescg",
+    "aces2065-1", "cie-rgb" or "xyz". illuminant_white: None (no adaptation), or the white
+    of the light the XYZ were taken under (xy, or XYZ) to adapt from it to the space's white
+    by adaptation ("bradford", "cat02", "von-kries", "xyz-scaling", "none"). Returns float64
+    (..., 3), linear, relative to Y = 1 (white is (1, 1, 1)), not clipped.
+
+    Example
+    -------
+    >>> specshade.XYZ_to_RGB([95.047, 100.0, 108.883])       # D65's white in sRGB
+    array([1.000..., 1.000..., 0.999...])
+    """
+    return _specshade.XYZ_to_RGB(XYZ, space, illuminant_white, adaptation)
+
+
+def rgb_to_spectra(rgb, space="srgb", method="jakob2019"):
+    """Reflectance spectra for linear RGB colours (spectral upsampling).
+
+    rgb: float32 or float64, shape (..., 3), linear in space ("srgb", "display-p3", "rec2020",
+    "acescg"), each component in [0, 1]. method: "jakob2019" (Jakob & Hanika 2019, table and
+    Newton refinement: the spectrum's RGB under the space's white equals rgb to max ΔE00
+    ~1e-6 over the sRGB cube), "mallett2019" (sRGB only) or "smits1999" (sRGB only).
+    Returns (wavelengths, values): wavelengths (471,) in nm, 360-830 at 1 nm, and values
+    (..., 471) in [0, 1].
+
+    Example
+    -------
+    >>> wavelengths, R = specshade.rgb_to_spectra([0.8, 0.2, 0.1])
+    >>> R.shape
+    (471,)
+    """
+    return _specshade.rgb_to_spectra(rgb, space, method)
 
 
 def illuminant(name):

@@ -18,13 +18,17 @@
 #include "shading/render/render_paths.hpp"
 #include "shading/render/renderer.hpp"
 #include "shading/scene/scene_json.hpp"
+#include "spectral/colour/chromatic_adaptation.hpp"
 #include "spectral/colour/colour_difference.hpp"
+#include "spectral/colour/colour_space.hpp"
 #include "spectral/colour/colour_models.hpp"
 #include "spectral/datasets.hpp"
 #include "spectral/errors.hpp"
 #include "spectral/illuminants.hpp"
 #include "spectral/sample_sets.hpp"
 #include "spectral/tristimulus.hpp"
+#include "spectral/upsampling/upsampling.hpp"
+#include "spectral/upsampling/upsampling_space.hpp"
 
 namespace py = pybind11;
 using namespace specshade;
@@ -262,6 +266,30 @@ py::array_t<float> render_scene(const std::string& scene_source, bool is_json_te
                             image.data());
 }
 
+// Linear RGB (..., 3) to reflectances (..., 471) on 360-830 nm at 1 nm (the upsampling grid),
+// with the wavelengths.
+py::tuple rgb_to_spectra_arrays(py::handle rgb, const std::string& space, const std::string& method) {
+  const UpsamplingMethod m = parse_upsampling_method(method);
+  const UpsamplingSpace& grid = upsampling_space(space);
+  const FloatArray a = float_array(rgb, "rgb", 3);
+  const auto bands = static_cast<py::ssize_t>(grid.wavelengths_nm.size());
+  py::array_t<double> out = result_array(a.leading, bands);
+  double* o = out.mutable_data();
+  const auto run = [&](const auto* data) {
+    py::gil_scoped_release release;
+    for (py::ssize_t i = 0; i < a.count; ++i) {
+      const Eigen::Vector3d c = Eigen::Map<const Eigen::Matrix<std::remove_cv_t<std::remove_pointer_t<decltype(data)>>, 3, 1>>(
+                                    data + 3 * i)
+                                    .template cast<double>();
+      const SpectralDistribution sd = rgb_to_spectrum(c, space, m);
+      for (py::ssize_t b = 0; b < bands; ++b) o[i * bands + b] = sd(grid.wavelengths_nm[static_cast<std::size_t>(b)]);
+    }
+  };
+  if (a.single) run(static_cast<const float*>(a.array.data()));
+  else run(static_cast<const double*>(a.array.data()));
+  return py::make_tuple(to_numpy(grid.wavelengths_nm), out);
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_specshade, m) {
@@ -297,6 +325,20 @@ PYBIND11_MODULE(_specshade, m) {
       },
       py::arg("XYZ"), py::arg("white"));
   m.def("delta_E", &delta_E, py::arg("Lab1"), py::arg("Lab2"), py::arg("method"));
+  m.def(
+      "XYZ_to_RGB",
+      [](py::handle XYZ, const std::string& space, std::optional<py::handle> illuminant_white, const std::string& adaptation) {
+        const RGBColourSpace& s = rgb_colour_space(space);
+        std::optional<Eigen::Vector3d> white;
+        if (illuminant_white && !illuminant_white->is_none()) white = white_XYZ(*illuminant_white);
+        const ChromaticAdaptation method = parse_chromatic_adaptation(adaptation);
+        // XYZ on the Y = 100 scale in, RGB relative to Y = 1 out (as `specshade colour`).
+        return map_colours<3, 3>(XYZ, "XYZ", [&s, white, method](const Eigen::Vector3d& v) {
+          return Eigen::Vector3d(specshade::XYZ_to_RGB(v / 100.0, s, white, method));
+        });
+      },
+      py::arg("XYZ"), py::arg("space"), py::arg("illuminant_white"), py::arg("adaptation"));
+  m.def("rgb_to_spectra", &rgb_to_spectra_arrays, py::arg("rgb"), py::arg("space"), py::arg("method"));
   m.def(
       "illuminant",
       [](const std::string& name) {

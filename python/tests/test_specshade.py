@@ -196,3 +196,29 @@ def test_render_errors():
         specshade.render(SCENE, width=0, height=5)
     with pytest.raises(ValueError, match="cannot open"):
         specshade.render(SCENE + ".missing")
+
+
+def test_XYZ_to_RGB_matches_the_cli(cli_colour):
+    # `specshade colour` prints linear sRGB (Y = 1) beside XYZ (Y = 100); the same matrix here.
+    cli = cli_colour
+    XYZ = np.array([s["XYZ"] for s in cli["samples"]])
+    RGB = np.array([s["RGB"] for s in cli["samples"]])
+    np.testing.assert_allclose(specshade.XYZ_to_RGB(XYZ, "srgb"), RGB, rtol=0, atol=1e-12)
+    # D65's white in sRGB is (1, 1, 1) to the rounding of sRGB's published white.
+    np.testing.assert_allclose(specshade.XYZ_to_RGB([95.047, 100.0, 108.883]), [1.0, 1.0, 1.0], atol=1e-3)
+    with pytest.raises(ValueError, match="space"):
+        specshade.XYZ_to_RGB(XYZ, "srgbx")
+
+
+def test_rgb_to_spectra_round_trips():
+    rgb = np.array([[0.8, 0.2, 0.1], [0.5, 0.5, 0.5], [0.05, 0.6, 0.9]], dtype=np.float32)
+    wavelengths, R = specshade.rgb_to_spectra(rgb)
+    assert wavelengths.shape == (471,) and wavelengths[0] == 360.0 and wavelengths[-1] == 830.0
+    assert R.shape == (3, 471) and R.min() >= 0.0 and R.max() <= 1.0
+    # Back to sRGB under D65 (the upsampling convention: 1 nm, Y = 1 for the perfect diffuser).
+    XYZ = specshade.spectra_to_XYZ(R, wavelengths, method="integration", interval=1, range_nm=(360, 830))
+    np.testing.assert_allclose(specshade.XYZ_to_RGB(XYZ), rgb, atol=2e-3)
+    with pytest.raises(ValueError):
+        specshade.rgb_to_spectra([1.2, 0.0, 0.0])
+    with pytest.raises(ValueError):
+        specshade.rgb_to_spectra([0.2, 0.2, 0.2], method="magic")
