@@ -67,9 +67,7 @@ Command add_atlas_command(CLI::App& app) {
             const auto start = std::chrono::steady_clock::now();
             check_output_directory("--out", o->out);
             if (!o->json.empty()) check_output_file("--json", o->json);
-            std::error_code ec;
-            std::filesystem::create_directories(o->out, ec);
-            if (!std::filesystem::is_directory(o->out)) throw Error(o->out + ": cannot create the output directory: " + ec.message());
+            create_output_directory(o->out, "output");
             const auto metals = default_atlas_metals();
             const auto illuminants = default_atlas_illuminants();
             Progress progress(err, 5);

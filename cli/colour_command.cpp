@@ -184,7 +184,7 @@ Command add_colour_command(CLI::App& app) {
                                                             : to_csv(results, settings_comment_lines(o->colour, settings));
             write_text_output(o->output, text, out);
             if (!o->report.empty()) {
-              create_output_directory("--report", o->report);
+              create_output_directory(o->report, "report");
               write_colour_report(o->report, sources, samples, lights, results, settings);
             }
           }};

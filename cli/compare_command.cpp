@@ -252,16 +252,11 @@ Command add_compare_command(CLI::App& app) {
             if (!o->json.empty()) check_output_file("--json", o->json);
             const DisplaySettings display = display_settings(o->display, scene.levels);  // fails before rendering
             const SceneComparison c = compare_scene(scene, parse_rgb_lights(o->lights));
-            std::error_code ec;
-            std::filesystem::create_directories(o->report, ec);
-            if (!std::filesystem::is_directory(o->report))
-              throw Error(o->report + ": cannot create the report directory: " + ec.message());
+            create_output_directory(o->report, "report");
             write_report(o->report, o->scene, scene, c, *o, display);
             std::vector<std::string> exrs;
             if (!o->exr.empty()) {
-              std::filesystem::create_directories(o->exr, ec);
-              if (!std::filesystem::is_directory(o->exr))
-                throw Error(o->exr + ": cannot create the EXR directory: " + ec.message());
+              create_output_directory(o->exr, "EXR");
               exrs = write_exrs(o->exr, scene, c);
             }
             if (!o->json.empty()) {

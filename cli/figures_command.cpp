@@ -40,9 +40,7 @@ Command add_figures_command(CLI::App& app) {
   return {sub, [o](std::ostream& out, std::ostream& err) {
             namespace fs = std::filesystem;
             check_output_directory("--out", o->out);
-            std::error_code ec;
-            fs::create_directories(o->out, ec);
-            if (ec || !fs::is_directory(o->out)) throw Error(o->out + ": cannot create the output directory: " + ec.message());
+            create_output_directory(o->out, "output");
             RenderOptions render_options;
             render_options.path = parse_evaluation_path(o->path);
             const DisplaySettings display = display_settings(o->display, 32);  // PAPER.md §1: 5 bits per channel

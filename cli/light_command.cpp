@@ -249,7 +249,7 @@ Command add_light_command(CLI::App& app) {
             }
             write_text_output(o->output, o->format == "json" ? light_json(rows, *o) : light_csv(rows, *o), out);
             if (!o->report.empty()) {
-              create_output_directory("--report", o->report);
+              create_output_directory(o->report, "report");
               write_light_report(o->report, sources, rows);
             }
           }};

@@ -53,10 +53,10 @@ void check_output_directory(const std::string& option, const std::string& path) 
   check_writable(option, path, existing);
 }
 
-void create_output_directory(const std::string& option, const std::string& path) {
+void create_output_directory(const std::string& path, const std::string& what) {
   std::error_code ec;
   fs::create_directories(path, ec);
-  if (!fs::is_directory(path)) throw Error(path + ": cannot create the " + option + " directory: " + ec.message());
+  if (!fs::is_directory(path)) throw Error(path + ": cannot create the " + what + " directory: " + ec.message());
 }
 
 void write_text_output(const std::string& path, const std::string& text, std::ostream& out) {

@@ -20,8 +20,8 @@ void check_output_file(const std::string& option, const std::string& path);
 void check_output_directory(const std::string& option, const std::string& path);
 
 // Creates directory path (and its parents) once the computation is done; throws Error
-// "PATH: cannot create the OPTION directory: ..." when it cannot.
-void create_output_directory(const std::string& option, const std::string& path);
+// "PATH: cannot create the WHAT directory: ..." (what: "output", "report", ...) when it cannot.
+void create_output_directory(const std::string& path, const std::string& what);
 
 // text to path (atomically: image/atomic_write.hpp), or to out when path is empty or "-".
 void write_text_output(const std::string& path, const std::string& text, std::ostream& out);
