@@ -172,24 +172,24 @@ Command add_atlas_command(CLI::App& app) {
               std::vector<std::vector<std::string>> cost_rows;
               for (const auto& r : upsampling)
                 if (r.set == "colorchecker") {
-                  auto& series = mean_by_method[r.method];
-                  series.name = r.method;
-                  series.x.push_back(static_cast<double>(series.x.size()));
-                  series.y.push_back(r.dE00_mean);
+                  auto& method_series = mean_by_method[r.method];
+                  method_series.name = r.method;
+                  method_series.x.push_back(static_cast<double>(method_series.x.size()));
+                  method_series.y.push_back(r.dE00_mean);
                 }
               for (const auto& r : upsampling)
                 cost_rows.push_back({r.set, r.method, r.illuminant, std::to_string(r.clipped) + " / " + std::to_string(r.samples),
                                      n3(r.dE00_mean), n3(r.dE00_p95), n3(r.dE00_max)});
-              std::vector<SvgSeries> series;
-              for (auto& [name, s] : mean_by_method) series.push_back(s);
-              SvgAxes axes;
+              std::vector<SvgSeries> cost_series;
+              for (auto& [name, s] : mean_by_method) cost_series.push_back(s);
+              SvgAxes cost_axes;
               std::string order;
               for (std::size_t i = 0; i < lights.size(); ++i) order += (i ? ", " : "") + std::to_string(i) + " " + lights[i];
-              axes.title = "ColorChecker: mean ΔE00 of the upsampled sRGB by light";
-              axes.x_label = "light (" + order + ")";
-              axes.y_label = "mean ΔE00";
-              axes.width = 900;
-              report.add_svg(svg_line_plot(series, axes));
+              cost_axes.title = "ColorChecker: mean ΔE00 of the upsampled sRGB by light";
+              cost_axes.x_label = "light (" + order + ")";
+              cost_axes.y_label = "mean ΔE00";
+              cost_axes.width = 900;
+              report.add_svg(svg_line_plot(cost_series, cost_axes));
               report.add_table({"set", "method", "light", "clipped / samples", "ΔE00 mean", "p95", "max"}, cost_rows);
             }
 

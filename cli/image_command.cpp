@@ -41,11 +41,11 @@
 #include "image/display.hpp"
 #include "image/exr_io.hpp"
 #include "image/png_io.hpp"
+#include "image/spectral_image_source.hpp"
 #include "spectral/colour/chromatic_adaptation.hpp"
 #include "spectral/colour/colour_models.hpp"
 #include "spectral/errors.hpp"
 #include "spectral/illuminants.hpp"
-#include "spectral/io/envi_reader.hpp"
 #include "spectral/sample_colours.hpp"
 
 namespace specshade::cli {
@@ -74,77 +74,6 @@ CLI::Validator image_file_named(const std::string& extension) {
         return "expected a file name like OUT" + extension + ", got " + path;
       },
       "");
-}
-
-// A spectral image read strip by strip: rows [y0, y1) into a pixel-major float buffer.
-class SpectralImageSource {
- public:
-  virtual ~SpectralImageSource() = default;
-  virtual std::size_t width() const = 0;
-  virtual std::size_t height() const = 0;
-  virtual const std::vector<double>& wavelengths_nm() const = 0;
-  virtual std::string description() const = 0;
-  virtual void read_rows(std::size_t y0, std::size_t y1, std::span<float> out) = 0;
-};
-
-class EnviSource final : public SpectralImageSource {
- public:
-  explicit EnviSource(const std::string& header) : reader_(header) {
-    if (reader_.header().wavelength_nm.empty())
-      throw ParseError(header, 0, "no 'wavelength = { ... }' list: the bands' wavelengths are needed to compute colours");
-  }
-  std::size_t width() const override { return reader_.width(); }
-  std::size_t height() const override { return reader_.height(); }
-  const std::vector<double>& wavelengths_nm() const override { return reader_.header().wavelength_nm; }
-  std::string description() const override {
-    static const char* const names[] = {"", "uint8", "int16", "int32", "float32", "float64", "", "", "", "", "", "", "uint16",
-                                        "uint32", "int64", "uint64"};
-    const EnviHeader& h = reader_.header();
-    return fmt::format("ENVI {} {}{}", to_string(h.interleave), names[static_cast<int>(h.data_type)],
-                       h.reflectance_scale_factor ? fmt::format(", reflectance scale factor {:g}", *h.reflectance_scale_factor)
-                                                  : std::string());
-  }
-  void read_rows(std::size_t y0, std::size_t y1, std::span<float> out) override { reader_.read_rows(y0, y1, out); }
-
- private:
-  EnviReader reader_;
-};
-
-class SpectralExrSource final : public SpectralImageSource {
- public:
-  explicit SpectralExrSource(const std::string& path) : path_(path), image_(read_spectral_exr(path)) {}
-  std::size_t width() const override { return static_cast<std::size_t>(image_.width()); }
-  std::size_t height() const override { return static_cast<std::size_t>(image_.height()); }
-  const std::vector<double>& wavelengths_nm() const override { return image_.wavelengths_nm(); }
-  std::string description() const override { return "spectral OpenEXR"; }
-  void read_rows(std::size_t y0, std::size_t /*y1: out.size() says*/, std::span<float> out) override {
-    const std::size_t B = image_.band_count(), W = width();
-    const float* from = image_.data() + y0 * W * B;
-    for (std::size_t i = 0; i < out.size(); ++i) {
-      if (!std::isfinite(from[i]))
-        throw Error(fmt::format("{}: pixel x = {}, y = {}, band {} ({:g} nm): {} is not a finite value; a spectral image "
-                                "with NaN or infinite values is refused",
-                                path_, (i / B) % W, y0 + i / B / W, i % B, image_.wavelengths_nm()[i % B], from[i]));
-      out[i] = from[i];
-    }
-  }
-
- private:
-  std::string path_;
-  SpectralImage image_;
-};
-
-std::unique_ptr<SpectralImageSource> open_spectral_image(const std::string& path) {
-  const std::string e = image_lower_extension(path);
-  if (e == ".exr") return std::make_unique<SpectralExrSource>(path);
-  if (e == ".hdr") return std::make_unique<EnviSource>(path);
-  // The data file of an ENVI cube: its header beside it (cube.hdr for cube.img, or cube.img.hdr).
-  const std::filesystem::path p(path);
-  for (const std::filesystem::path& header : {std::filesystem::path(path + ".hdr"), std::filesystem::path(p).replace_extension(".hdr"),
-                                              std::filesystem::path(p).replace_extension(".HDR")})
-    if (std::filesystem::is_regular_file(header)) return std::make_unique<EnviSource>(header.string());
-  throw InvalidArgument("CUBE: " + path + ": expected an ENVI header (.hdr, or a data file with one beside it) or a spectral "
-                        "OpenEXR file (.exr)");
 }
 
 // The colour of each unit spectrum of the cube's bands under the settings: output = M · pixel.
@@ -221,10 +150,6 @@ Command add_image_command(CLI::App& app) {
             const auto start = std::chrono::steady_clock::now();
             const std::unique_ptr<SpectralImageSource> source = open_spectral_image(o->cube);
             const std::vector<double>& wl = source->wavelengths_nm();
-            for (std::size_t b = 1; b < wl.size(); ++b)
-              if (!(wl[b] > wl[b - 1]))
-                throw InvalidArgument(fmt::format("{}: wavelengths must increase; band {} is {:g} nm after {:g} nm", o->cube,
-                                                  b, wl[b], wl[b - 1]));
             const std::size_t W = source->width(), H = source->height(), B = wl.size();
             validate_image_size(static_cast<int>(std::min<std::size_t>(W, kMaxImageSide + 1)),
                                 static_cast<int>(std::min<std::size_t>(H, kMaxImageSide + 1)), "spectral image");
@@ -237,14 +162,13 @@ Command add_image_command(CLI::App& app) {
 
             ImageRGB image(static_cast<int>(W), static_cast<int>(H));
             std::vector<Eigen::Array3d> shown(display ? W * H : 0);
-            constexpr std::size_t kStripValues = std::size_t{4} << 20;  // 16 MB of float
-            const std::size_t rows_per_strip = std::clamp<std::size_t>(kStripValues / (W * B), 1, H);
-            std::vector<float> strip(rows_per_strip * W * B);
-            Eigen::MatrixXf result(M.rows(), static_cast<Eigen::Index>(rows_per_strip * W));
+            const std::size_t strip_rows = rows_per_strip(*source);  // 16 MB of float
+            std::vector<float> strip(strip_rows * W * B);
+            Eigen::MatrixXf result(M.rows(), static_cast<Eigen::Index>(strip_rows * W));
             const bool progress = !o->quiet && W * H * B > (std::size_t{16} << 20);
             int reported_tenths = 0;
-            for (std::size_t y0 = 0; y0 < H; y0 += rows_per_strip) {
-              const std::size_t y1 = std::min(H, y0 + rows_per_strip), n = (y1 - y0) * W;
+            for (std::size_t y0 = 0; y0 < H; y0 += strip_rows) {
+              const std::size_t y1 = std::min(H, y0 + strip_rows), n = (y1 - y0) * W;
               const std::span<float> values(strip.data(), n * B);
               source->read_rows(y0, y1, values);
               const Eigen::Map<const Eigen::MatrixXf> S(values.data(), static_cast<Eigen::Index>(B), static_cast<Eigen::Index>(n));

@@ -9,6 +9,7 @@
 #include <ImfStandardAttributes.h>
 #include <ImfStdIO.h>
 #include <ImfStringAttribute.h>
+#include <ImfThreading.h>
 #include <half.h>
 
 #include <algorithm>
@@ -17,6 +18,7 @@
 #include <cmath>
 #include <exception>
 #include <memory>
+#include <thread>
 #include <filesystem>
 #include <utility>
 #include <vector>
@@ -80,12 +82,24 @@ Chromaticities from_imf(const Imf::Chromaticities& c) {
 
 // Writes header + channels to `path` through a temporary file; library exceptions become
 // specshade::Error naming the path.
+// OpenEXR compresses and decompresses line blocks as tasks on its global thread pool, which
+// has no threads unless set (the tasks then run on the calling thread): one per core here,
+// set once. ZIP compression of a 1024 x 1024 float RGB image takes ~0.4 s on one core.
+int exr_threads() {
+  static const int threads = [] {
+    const int n = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+    Imf::setGlobalThreadCount(n);
+    return n;
+  }();
+  return threads;
+}
+
 void write_exr_atomically(const std::string& path, const Imf::Header& header, const Imf::FrameBuffer& frame_buffer,
                           int height) {
   AtomicFileWriter writer(path);
   try {
     Imf::StdOFStream stream(writer.stream(), path.c_str());  // the name OpenEXR puts in messages
-    Imf::OutputFile file(stream, header);
+    Imf::OutputFile file(stream, header, exr_threads());
     file.setFrameBuffer(frame_buffer);
     file.writePixels(height);
   } catch (const Error&) {
@@ -114,7 +128,7 @@ std::unique_ptr<Imf::InputFile> open_exr(const std::string& path) {
   if (!std::filesystem::exists(path, ec)) throw Error(path + ": cannot read: no such file");
   check_exr_file(path);
   try {
-    return std::make_unique<Imf::InputFile>(path.c_str());
+    return std::make_unique<Imf::InputFile>(path.c_str(), exr_threads());
   } catch (const std::exception& e) {
     throw Error(path + ": not a readable OpenEXR file: " + e.what());
   }

@@ -12,8 +12,8 @@
 set(SPECSHADE_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/specshade)
 set(SPECSHADE_PYTHON_INSTALL_DIR lib/python3/dist-packages/specshade)
 
-pybind11_add_module(_specshade src/module.cpp)
-target_link_libraries(_specshade PRIVATE specshade::spectral specshade::shading specshade::analysis
+pybind11_add_module(_specshade src/module.cpp src/spectral_image_bindings.cpp)
+target_link_libraries(_specshade PRIVATE specshade::spectral specshade::shading specshade::analysis specshade::image
                       specshade_warnings)
 set_target_properties(_specshade PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SPECSHADE_PYTHON_PACKAGE_DIR})
 

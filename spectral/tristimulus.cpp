@@ -122,23 +122,37 @@ TristimulusWeights tristimulus_weights(Observer observer, const SpectralDistribu
   return tristimulus_weights(cmfs_XYZ(observer), Eigen::RowVector3d(0.0, 1.0, 0.0), illuminant, method, shape);
 }
 
+// W · V one sample at a time: each column of the result is three dot products over the bands,
+// summed in an order that depends on neither the number of columns nor their place in the
+// block (Eigen's coefficient-based product). A blocked matrix product (GEMM) would treat the
+// last columns of a block differently and change the last bit with the block's size, so that
+// the same spectrum's XYZ would differ alone, in a batch, or in a chunk of a Dask array.
+namespace {
+
+template <class Values>
+Eigen::Matrix3Xd per_sample_product(const Eigen::Matrix3Xd& weights, const Values& values) {
+  return weights.lazyProduct(values);
+}
+
+}  // namespace
+
 Eigen::Vector3d sd_to_XYZ(const SpectralDistribution& sample, const TristimulusWeights& weights) {
   check_weights(weights);
   const std::vector<double>& w = weights.wavelengths_nm;
   const std::vector<double> values = same_wavelengths(sample.wavelengths_nm(), w) ? sample.values() : sample.sample(w);
   const Eigen::Map<const Eigen::VectorXd> v(values.data(), static_cast<Eigen::Index>(values.size()));
-  return checked(weights.matrix * v);
+  return checked(per_sample_product(weights.matrix, v));
 }
 
 Eigen::Matrix3Xd msds_to_XYZ(const MultiSpectralDistributions& samples, const TristimulusWeights& weights) {
   check_weights(weights);
   const std::vector<double>& w = weights.wavelengths_nm;
-  if (same_wavelengths(samples.wavelengths_nm(), w)) return checked(weights.matrix * samples.values());
+  if (same_wavelengths(samples.wavelengths_nm(), w)) return checked(per_sample_product(weights.matrix, samples.values()));
   // Resampling is linear: W · (M · V) = (W · M) · V with M the interpolation matrix.
   const Eigen::MatrixXd M =
       resampling_matrix(samples.wavelengths_nm(), samples.interpolation(), samples.extrapolation(), w);
   const Eigen::Matrix3Xd folded = weights.matrix * M;
-  return checked(folded * samples.values());
+  return checked(per_sample_product(folded, samples.values()));
 }
 
 Eigen::Matrix3Xd XYZ_from_sampled(const Eigen::Ref<const Eigen::MatrixXd>& values_on_shape,
@@ -149,7 +163,7 @@ Eigen::Matrix3Xd XYZ_from_sampled(const Eigen::Ref<const Eigen::MatrixXd>& value
                           std::to_string(weights.matrix.cols()) + " wavelengths of " + weights.name);
   // A NaN or Inf in the input makes its column non-finite, which checked() reports: one pass
   // over the 3 x N result instead of a second pass over the bands x N input.
-  return checked(weights.matrix * values_on_shape);
+  return checked(per_sample_product(weights.matrix, values_on_shape));
 }
 
 }  // namespace specshade

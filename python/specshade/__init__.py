@@ -34,6 +34,9 @@ __all__ = [
     "dataset",
     "dataset_names",
     "render",
+    "SpectralImageReader",
+    "read_spectral_image",
+    "spectral_image_to_XYZ",
 ]
 
 
@@ -223,3 +226,73 @@ def render(scene, path="exact", width=None, height=None):
     if isinstance(scene, dict):
         return _specshade.render(_json.dumps(scene), True, path, width, height)
     return _specshade.render(_os.fspath(scene), False, path, width, height)
+
+
+SpectralImageReader = _specshade.SpectralImageReader
+SpectralImageReader.__doc__ = """A spectral image file, read by rows.
+
+SpectralImageReader(path): path is an ENVI header (.hdr, or the data file with its header
+beside it: BSQ, BIL or BIP; data types 1-5 and 12-15; either byte order; wavelengths in nm or
+µm; reflectance scale factor and header offset applied) or a spectral OpenEXR file (the Fichet
+et al. 2021 layout that ``specshade render --spectral-exr`` writes). Opening reads the header only
+(a spectral OpenEXR file is decoded whole, once).
+
+Attributes: width, height, bands (ints), wavelengths (float64 (bands,), nm, increasing),
+description (e.g. "ENVI bsq float32"), path. read_rows(y0, y1) returns rows y0 <= y < y1 as
+float32 (y1 - y0, width, bands), converted from the file's type without the GIL; it may be
+called from several threads (one read at a time per reader). Errors (a malformed header, a
+truncated data file, NaN or infinite values) raise ValueError or RuntimeError naming the file.
+
+Example
+-------
+>>> reader = specshade.SpectralImageReader("cube.hdr")
+>>> top = reader.read_rows(0, 16)                 # (16, width, bands)
+"""
+
+
+def read_spectral_image(path):
+    """The whole spectral image of a file: (wavelengths, values).
+
+    path: as for :class:`SpectralImageReader` (ENVI or spectral OpenEXR). Returns wavelengths
+    float64 (bands,) in nm and values float32 (height, width, bands), top row first, as
+    Spectral Python's ``open_image(path).load()`` gives for ENVI (there float32 or float64 by
+    file type; here always float32, the reflectance scale factor applied). For an image too
+    large for memory, read rows with :class:`SpectralImageReader` or use
+    :func:`spectral_image_to_XYZ`.
+
+    Example
+    -------
+    >>> wavelengths, cube = specshade.read_spectral_image("cube.hdr")
+    """
+    return _specshade.read_spectral_image(path)
+
+
+def spectral_image_to_XYZ(path, illuminant="D65", observer="cie1931-2", method="astm-e308", interval=None,
+                          range_nm=None, rows_per_block=None):
+    """CIE XYZ of every pixel of a spectral image file, read a block of rows at a time.
+
+    path: as for :class:`SpectralImageReader`. The other arguments are those of
+    :func:`spectra_to_XYZ`, and the result is exactly ``spectra_to_XYZ(values, wavelengths, ...)``
+    of the file's values (float64 (height, width, 3), Y = 100 for the perfect diffuser), but
+    only one block of rows (about 16 MB of float32 values unless rows_per_block is given) and
+    the result are in memory at a time. ``specshade image`` computes the same colours in float
+    (EXR output); they agree to ~1e-6 relative.
+
+    Example
+    -------
+    >>> XYZ = specshade.spectral_image_to_XYZ("cube.hdr", illuminant="D50")   # (H, W, 3)
+    """
+    import numpy as _np
+
+    reader = SpectralImageReader(path)
+    if rows_per_block is None:
+        rows_per_block = max(1, (4 << 20) // max(1, reader.width * reader.bands))
+    if rows_per_block < 1:
+        raise ValueError(f"rows_per_block: expected at least 1, got {rows_per_block}")
+    XYZ = _np.empty((reader.height, reader.width, 3), dtype=_np.float64)
+    wavelengths = reader.wavelengths
+    for y0 in range(0, reader.height, rows_per_block):
+        y1 = min(reader.height, y0 + rows_per_block)
+        XYZ[y0:y1] = spectra_to_XYZ(reader.read_rows(y0, y1), wavelengths, illuminant, observer, method, interval,
+                                    range_nm)
+    return XYZ

@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "python/src/bindings.hpp"
 #include "shading/render/render_paths.hpp"
 #include "shading/render/renderer.hpp"
 #include "shading/scene/scene_json.hpp"
@@ -349,6 +350,7 @@ PYBIND11_MODULE(_specshade, m) {
   m.def("render", &render_scene, py::arg("scene"), py::arg("is_json_text"), py::arg("path"), py::arg("width"),
         py::arg("height"));
   m.def("illuminant_names", &illuminant_names);
+  specshade::python::bind_spectral_images(m);
   m.def("dataset", &dataset_arrays, py::arg("name"));
   m.def("dataset_names", [] {
     std::vector<std::string> names = builtin_sample_set_names();

@@ -188,6 +188,21 @@ std::size_t envi_value_size(EnviDataType type) {
   throw InvalidArgument("envi_value_size: unknown data type " + std::to_string(static_cast<int>(type)));
 }
 
+std::string to_string(EnviDataType type) {
+  switch (type) {
+    case EnviDataType::UInt8: return "uint8";
+    case EnviDataType::Int16: return "int16";
+    case EnviDataType::Int32: return "int32";
+    case EnviDataType::Float32: return "float32";
+    case EnviDataType::Float64: return "float64";
+    case EnviDataType::UInt16: return "uint16";
+    case EnviDataType::UInt32: return "uint32";
+    case EnviDataType::Int64: return "int64";
+    case EnviDataType::UInt64: return "uint64";
+  }
+  return "?";
+}
+
 std::string to_string(EnviInterleave interleave) {
   switch (interleave) {
     case EnviInterleave::BSQ: return "bsq";

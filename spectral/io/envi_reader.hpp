@@ -75,6 +75,7 @@ enum class EnviDataType : int {
 
 // Bytes per value of a data type.
 std::size_t envi_value_size(EnviDataType type);
+std::string to_string(EnviDataType type);  // "uint8", "int16", …, "float32", "float64"
 
 enum class EnviInterleave {
   BSQ,  // band sequential: band 0's lines, then band 1's, …
