@@ -40,6 +40,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -114,6 +115,9 @@ struct MethodRow {
   double ns_per_spectrum = 0.0;  // median time per output colour (a patch; for scenes a pixel); NaN when not timed
   double ns_min = 0.0, ns_max = 0.0;  // the fastest and the slowest timed run (the spread beside the median)
   double setup_ns = 0.0;         // median time of prepare_method (the whole set)
+  // Scenes: the CPU time of the shading threads per pixel (median): the work, which a
+  // competing process does not inflate as it does the wall time above. NaN elsewhere.
+  double cpu_ns_per_item = std::numeric_limits<double>::quiet_NaN();
   double delta_E00_mean = 0.0;   // against the 1 nm reference, over the reflectances
   double delta_E00_p95 = 0.0;    // numpy's linear percentile (error_statistics.hpp)
   double delta_E00_max = 0.0;

@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <thread>
 #include <utility>
 
 #include "analysis/colour_error.hpp"
@@ -43,32 +44,38 @@ struct SceneMethod {
 
 // Timings of several methods on one scene, measured interleaved: round r renders every
 // method once, in turn (A B C … A B C …), so that a change in the machine's load over the
-// rounds reaches every method alike instead of whichever ran at that moment. Per method: the
-// spread of (set-up + shading) / pixels over the rounds and the median set-up time.
+// rounds reaches every method alike instead of whichever ran at that moment. Per method, over
+// the rounds: the spread of the shading time per pixel and of the set-up time (planning,
+// sampling spectra, integrating, tabulating: once per scene, whatever its size), apart.
 struct Timed {
   Render render;  // the last of the runs
-  TimingSpread ns_per_pixel;
-  double setup_ns = 0;
-  std::vector<double> totals_seconds;  // one per round, in round order
+  TimingSpread shading_ns_per_pixel;      // wall time
+  TimingSpread shading_cpu_ns_per_pixel;  // CPU time of the shading threads
+  TimingSpread setup_ns;
+  std::vector<double> shading_seconds;      // one per round, in round order
+  std::vector<double> shading_cpu_seconds;  // likewise
 };
 
 std::vector<Timed> timed_interleaved(const std::vector<std::function<Render(const Scene&)>>& runs, const Scene& scene,
                                      std::size_t rounds) {
-  std::vector<std::vector<double>> totals(runs.size()), setups(runs.size());
+  std::vector<std::vector<double>> shading(runs.size()), cpu(runs.size()), setups(runs.size());
   std::vector<std::optional<Render>> last(runs.size());
   for (std::size_t r = 0; r < std::max<std::size_t>(rounds, 1); ++r)
     for (std::size_t m = 0; m < runs.size(); ++m) {
       last[m].emplace(runs[m](scene));
-      totals[m].push_back(last[m]->setup_seconds + last[m]->pixel_seconds);
-      setups[m].push_back(last[m]->setup_seconds);
+      shading[m].push_back(last[m]->pixel_seconds);
+      cpu[m].push_back(last[m]->pixel_cpu_seconds);
+      setups[m].push_back(last[m]->setup_seconds * 1e9);
     }
   const double ns_per_second_pixel = 1e9 / (static_cast<double>(scene.width) * scene.height);
-  std::vector<Timed> out;
-  for (std::size_t m = 0; m < runs.size(); ++m) {
+  const auto per_pixel = [&](const std::vector<double>& seconds) {
     std::vector<double> ns;
-    for (const double t : totals[m]) ns.push_back(t * ns_per_second_pixel);
-    out.push_back({std::move(*last[m]), timing_spread(std::move(ns)), timing_spread(setups[m]).median * 1e9, totals[m]});
-  }
+    for (const double t : seconds) ns.push_back(t * ns_per_second_pixel);
+    return timing_spread(std::move(ns));
+  };
+  std::vector<Timed> out;
+  for (std::size_t m = 0; m < runs.size(); ++m)
+    out.push_back({std::move(*last[m]), per_pixel(shading[m]), per_pixel(cpu[m]), timing_spread(setups[m]), shading[m], cpu[m]});
   return out;
 }
 
@@ -152,10 +159,11 @@ std::vector<MethodRow> evaluate_scene_methods(const Scene& scene_in, const Scene
     row.name = m.name;
     row.family = m.family;
     row.parameter = m.parameter;
-    row.ns_per_spectrum = t.ns_per_pixel.median;
-    row.ns_min = t.ns_per_pixel.min;
-    row.ns_max = t.ns_per_pixel.max;
-    row.setup_ns = t.setup_ns;
+    row.ns_per_spectrum = t.shading_ns_per_pixel.median;
+    row.ns_min = t.shading_ns_per_pixel.min;
+    row.ns_max = t.shading_ns_per_pixel.max;
+    row.setup_ns = t.setup_ns.median;
+    row.cpu_ns_per_item = t.shading_cpu_ns_per_pixel.median;
     row.delta_E00_mean = e.mean;
     row.delta_E00_p95 = e.p95;
     row.delta_E00_max = e.max;
@@ -170,6 +178,7 @@ FigurePathRow evaluate_figure_paths(const PaperFigure& figure, const SceneMethod
   double rgb_ns = 0, exact_ns = 0, brute_ns = 0;
   const std::size_t rounds = std::max<std::size_t>(settings.timing_runs, 1);
   std::vector<double> rgb_round_seconds(rounds, 0.0), exact_round_seconds(rounds, 0.0);
+  std::vector<double> rgb_round_cpu(rounds, 0.0), exact_round_cpu(rounds, 0.0);
   for (const FigureTile& tile : figure.tiles) {
     const Scene& scene = tile.scene;
     const double pixels = static_cast<double>(scene.width) * scene.height;
@@ -180,12 +189,16 @@ FigurePathRow evaluate_figure_paths(const PaperFigure& figure, const SceneMethod
         scene, rounds);
     const Timed &reference = t[0], &rgb = t[1], &exact = t[2];
     row.pixels += static_cast<std::size_t>(pixels);
-    brute_ns += reference.ns_per_pixel.median * pixels;
-    rgb_ns += rgb.ns_per_pixel.median * pixels;
-    exact_ns += exact.ns_per_pixel.median * pixels;
+    brute_ns += reference.shading_ns_per_pixel.median * pixels;
+    rgb_ns += rgb.shading_ns_per_pixel.median * pixels;
+    exact_ns += exact.shading_ns_per_pixel.median * pixels;
+    row.rgb_setup_ms += rgb.setup_ns.median * 1e-6;
+    row.exact_setup_ms += exact.setup_ns.median * 1e-6;
     for (std::size_t r = 0; r < rounds; ++r) {
-      rgb_round_seconds[r] += rgb.totals_seconds[r];
-      exact_round_seconds[r] += exact.totals_seconds[r];
+      rgb_round_seconds[r] += rgb.shading_seconds[r];
+      exact_round_seconds[r] += exact.shading_seconds[r];
+      rgb_round_cpu[r] += rgb.shading_cpu_seconds[r];
+      exact_round_cpu[r] += exact.shading_cpu_seconds[r];
     }
     row.rgb_delta_E00_max = std::max(row.rgb_delta_E00_max, delta_E00(reference.render, rgb.render).max);
     row.exact_delta_E00_max = std::max(row.exact_delta_E00_max, delta_E00(reference.render, exact.render).max);
@@ -197,8 +210,13 @@ FigurePathRow evaluate_figure_paths(const PaperFigure& figure, const SceneMethod
   row.exact_over_rgb = row.exact_ns_per_pixel / row.rgb_ns_per_pixel;
   // The ratio within each round (the two paths measured back to back), and its spread.
   std::vector<double> ratios;
-  for (std::size_t r = 0; r < rounds; ++r) ratios.push_back(exact_round_seconds[r] / rgb_round_seconds[r]);
+  std::vector<double> cpu_ratios;
+  for (std::size_t r = 0; r < rounds; ++r) {
+    ratios.push_back(exact_round_seconds[r] / rgb_round_seconds[r]);
+    cpu_ratios.push_back(exact_round_cpu[r] / rgb_round_cpu[r]);
+  }
   row.exact_over_rgb_per_round = timing_spread(std::move(ratios));
+  row.exact_over_rgb_cpu_per_round = timing_spread(std::move(cpu_ratios));
   return row;
 }
 
@@ -233,24 +251,37 @@ Scene conductor_scene(std::size_t lights, int width, int height) {
 }
 
 Scaling evaluate_scaling(const SceneMethodSettings& settings, int width, int height) {
-  const auto paths = [&](const Scene& scene, std::vector<ScalingRow>& rows) {
+  const auto paths = [&](const Scene& scene, int threads, std::vector<ScalingRow>& rows) {
+    SceneMethodSettings at = settings;
+    at.threads = threads;
     Scene five_nm = scene;
     five_nm.wavelengths.interval_nm = 5.0;
     const std::vector<Timed> t = timed_interleaved(
-        {[&](const Scene& sc) { return render(sc, options(RGBPath{RGBLights::Actual}, settings)); },
-         [&](const Scene& sc) { return render(sc, options(ExactPath{settings.exact_tolerance}, settings)); },
-         [&](const Scene&) { return render(five_nm, options(SpectralPath{}, settings)); }},
+        {[&](const Scene& sc) { return render(sc, options(RGBPath{RGBLights::Actual}, at)); },
+         [&](const Scene& sc) { return render(sc, options(ExactPath{settings.exact_tolerance}, at)); },
+         [&](const Scene&) { return render(five_nm, options(SpectralPath{}, at)); }},
         scene, settings.timing_runs);
     const std::array<const char*, 3> names = {"rgb (actual lights)", "exact", "spectral 5 nm"};
+    std::vector<double> exact_over_rgb, cpu_exact_over_rgb;
+    for (std::size_t r = 0; r < t[0].shading_seconds.size(); ++r) {
+      exact_over_rgb.push_back(t[1].shading_seconds[r] / t[0].shading_seconds[r]);
+      cpu_exact_over_rgb.push_back(t[1].shading_cpu_seconds[r] / t[0].shading_cpu_seconds[r]);
+    }
+    const TimingSpread ratio = timing_spread(std::move(exact_over_rgb)), cpu_ratio = timing_spread(std::move(cpu_exact_over_rgb));
     for (std::size_t i = 0; i < names.size(); ++i)
-      rows.push_back({names[i], scene.lights.size(), scene.width, scene.height, t[i].ns_per_pixel});
+      rows.push_back({names[i], scene.lights.size(), scene.width, scene.height, threads, t[i].shading_ns_per_pixel,
+                      t[i].shading_cpu_ns_per_pixel, t[i].setup_ns, ratio, cpu_ratio});
   };
   Scaling scaling;
-  for (const std::size_t lights : {1, 2, 4, 8}) paths(conductor_scene(lights, width, height), scaling.light_rows);
+  const int all_cores = settings.threads > 0 ? settings.threads : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+  std::vector<int> thread_counts{1};
+  if (all_cores > 1) thread_counts.push_back(all_cores);
+  for (const int threads : thread_counts)
+    for (const std::size_t lights : {1, 2, 4, 8}) paths(conductor_scene(lights, width, height), threads, scaling.light_rows);
   for (const double scale : {0.25, 0.5, 1.0, 2.0})
     paths(conductor_scene(2, std::max(8, static_cast<int>(std::lround(width * scale))),
                           std::max(8, static_cast<int>(std::lround(height * scale)))),
-          scaling.size_rows);
+          all_cores, scaling.size_rows);
   return scaling;
 }
 

@@ -37,14 +37,17 @@ struct SceneMethodSettings {
 // Every method on the scene, rows in the order above. Throws what render() throws.
 std::vector<MethodRow> evaluate_scene_methods(const Scene& scene, const SceneMethodSettings& settings = {});
 
-// The exact path against the RGB shortcut on a paper figure (all its tiles rendered): times
-// per pixel, their ratio, and each path's max ΔE00 against 1 nm brute force.
+// The exact path against the RGB shortcut on a paper figure (all its tiles rendered): shading
+// times per pixel, their ratio, the set-up apart, and each path's max ΔE00 against 1 nm brute
+// force.
 struct FigurePathRow {
   std::string figure;
   std::size_t pixels = 0;
-  double rgb_ns_per_pixel = 0, exact_ns_per_pixel = 0, brute_force_1nm_ns_per_pixel = 0;
-  double exact_over_rgb = 0;             // of the median times per pixel
+  double rgb_ns_per_pixel = 0, exact_ns_per_pixel = 0, brute_force_1nm_ns_per_pixel = 0;  // shading
+  double rgb_setup_ms = 0, exact_setup_ms = 0;  // summed over the tiles (medians)
+  double exact_over_rgb = 0;             // of the median shading times per pixel
   TimingSpread exact_over_rgb_per_round;  // the ratio within each round (measured back to back)
+  TimingSpread exact_over_rgb_cpu_per_round;  // the same of the shading threads' CPU time
   double rgb_delta_E00_max = 0, exact_delta_E00_max = 0;
 };
 FigurePathRow evaluate_figure_paths(const PaperFigure& figure, const SceneMethodSettings& settings = {});
@@ -60,12 +63,18 @@ struct ScalingRow {
   std::string path;  // "rgb (actual lights)", "exact", "spectral 5 nm"
   std::size_t lights = 0;
   int width = 0, height = 0;
-  TimingSpread ns_per_pixel;  // over settings.timing_runs rounds, the three paths interleaved
+  int threads = 1;
+  TimingSpread ns_per_pixel;  // shading wall time, over settings.timing_runs rounds, the three paths interleaved
+  TimingSpread cpu_ns_per_pixel;  // shading CPU time (of all shading threads)
+  TimingSpread setup_ns;      // set-up of each render, apart
+  // Shading time exact ÷ rgb within each round, of the wall and of the CPU time (the same in
+  // the three rows of a scene).
+  TimingSpread exact_over_rgb, cpu_exact_over_rgb;
 };
 
-// The three paths on conductor_scene: with 1, 2, 4 and 8 lights at width × height
-// (light_rows), and with 2 lights at a quarter, half, the same and twice the width and height
-// (size_rows).
+// The three paths on conductor_scene: with 1, 2, 4 and 8 lights at width × height on one
+// thread and on settings.threads (0: all cores) (light_rows), and with 2 lights at a quarter,
+// half, the same and twice the width and height on all threads (size_rows).
 struct Scaling {
   std::vector<ScalingRow> light_rows;
   std::vector<ScalingRow> size_rows;

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <string>
 
+#include "analysis/scene_methods.hpp"
 #include "shading/render/render_plan.hpp"
 #include "shading/render/renderer.hpp"
 #include "shading/scene/scene_json.hpp"
@@ -47,6 +48,29 @@ void BM_Plan(benchmark::State& state) {
   state.SetLabel(kScenes[state.range(0)]);
 }
 
+// The conductor scenes of `specshade bench --sections scaling` (Au and Cu spheres, eq. (12),
+// conductor Fresnel, 1 to 8 lights of different spectra; analysis/scene_methods.hpp) at
+// 256 × 160 on one thread, set-up and shading apart: setup_ms is planning, sampling and
+// tabulating; ns_per_pixel the shading alone.
+void BM_ConductorScene(benchmark::State& state, const RenderPath& path) {
+  const Scene scene = conductor_scene(static_cast<std::size_t>(state.range(0)), 256, 160);
+  RenderOptions options;
+  options.path = path;
+  options.threads = 1;
+  double setup = 0, shading = 0;
+  for (auto _ : state) {
+    Render r = render(scene, options);
+    benchmark::DoNotOptimize(r.cie_rgb.data());
+    setup += r.setup_seconds;
+    shading += r.pixel_seconds;
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["setup_ms"] = setup * 1e3 / n;
+  state.counters["ns_per_pixel"] = shading * 1e9 / (n * scene.width * scene.height);
+}
+
+BENCHMARK_CAPTURE(BM_ConductorScene, rgb, RGBPath{RGBLights::Actual})->RangeMultiplier(2)->Range(1, 8)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_ConductorScene, exact, ExactPath{})->RangeMultiplier(2)->Range(1, 8)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Plan)->ArgsProduct({{0, 1, 2}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Render, rgb, RGBPath{}, 0.0)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Render, exact, ExactPath{}, 0.0)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -121,7 +121,8 @@ std::vector<std::string> method_cells(const MethodRow& r) {
 nlohmann::json method_json(const MethodRow& r) {
   return {{"method", r.name},        {"family", to_string(r.family)},   {"parameter", r.parameter},
           {"ns_per_item", r.ns_per_spectrum}, {"ns_per_item_min", r.ns_min}, {"ns_per_item_max", r.ns_max},
-          {"setup_ns", r.setup_ns}, {"dE00_mean", r.delta_E00_mean}, {"dE00_p95", r.delta_E00_p95},
+          {"setup_ns", r.setup_ns}, {"cpu_ns_per_item", std::isfinite(r.cpu_ns_per_item) ? nlohmann::json(r.cpu_ns_per_item) : nlohmann::json()},
+          {"dE00_mean", r.delta_E00_mean}, {"dE00_p95", r.delta_E00_p95},
           {"dE00_max", r.delta_E00_max}};
 }
 
@@ -159,7 +160,7 @@ std::string pareto_plot(const std::vector<MethodRow>& rows, const std::string& t
 
 struct Table {
   std::string title;
-  std::string unit;  // "ns/spectrum" or "ns/pixel"
+  std::string unit;  // "ns/spectrum" or "shading ns/pixel" (the set-up in its own column)
   std::vector<MethodRow> rows;
 };
 
@@ -260,7 +261,8 @@ Command add_bench_command(CLI::App& app) {
             HtmlReport report("specshade bench: run time against error");
             report.add_paragraph("Every method's time (median of repeated runs in this process, with the fastest and "
                                  "slowest run beside it; scene methods measured interleaved, one render of each in turn "
-                                 "per round) against its ΔE00 to the 1 nm brute force. Points on the drawn front are "
+                                 "per round, their shading time per pixel with the set-up — once per scene, whatever "
+                                 "its size — in its own column) against its ΔE00 to the 1 nm brute force. Points on the drawn front are "
                                  "Pareto-optimal: no other method is both faster and more accurate. A pick whose time "
                                  "is within the spread of another method meeting the tolerance is reported as tied.");
             if (has("batch")) {
@@ -295,10 +297,20 @@ Command add_bench_command(CLI::App& app) {
                 tables.push_back({"scene " + std::filesystem::path(o->scenes[s]).filename().string() +
                                       fmt::format(" ({} x {})", o->width > 0 ? o->width : scenes[s].width,
                                                   o->height > 0 ? o->height : scenes[s].height),
-                                  "ns/pixel", evaluate_scene_methods(scenes[s], settings)});
+                                  "shading ns/pixel", evaluate_scene_methods(scenes[s], settings)});
               }
             for (const Table& t : tables) {
               print_table(out, t);
+              const auto row_named = [&](const std::string& name) -> const MethodRow* {
+                for (const MethodRow& r : t.rows)
+                  if (r.name == name) return &r;
+                return nullptr;
+              };
+              if (const MethodRow *exact = row_named("exact path"), *rgb = row_named("RGB shortcut (actual lights)"); exact && rgb)
+                out << fmt::format("exact path ÷ RGB shortcut (actual lights), shading: {:.3f} wall, {:.3f} CPU (set-up {:.3g} "
+                                   "ms against {:.3g} ms)\n",
+                                   exact->ns_per_spectrum / rgb->ns_per_spectrum, exact->cpu_ns_per_item / rgb->cpu_ns_per_item,
+                                   exact->setup_ns * 1e-6, rgb->setup_ns * 1e-6);
               nlohmann::json rows = nlohmann::json::array();
               for (const MethodRow& r : t.rows) rows.push_back(method_json(r));
               nlohmann::json chosen = nlohmann::json::array();
@@ -328,9 +340,11 @@ Command add_bench_command(CLI::App& app) {
             if (has("figures")) {
               err << "specshade bench: paper figures (at " << elapsed() << ")\n";
               out << "\n## Paper figures: exact path against the RGB shortcut (all tiles, " << o->figure_tile << " px)\n";
-              out << fmt::format("{:<8} {:>8} {:>12} {:>12} {:>12} {:>10} {:>15} {:>12} {:>12}\n", "figure", "pixels",
-                                 "rgb ns/px", "exact ns/px", "1 nm ns/px", "exact/rgb", "per round", "exact dE max",
-                                 "rgb dE max");
+              out << "(shading time per pixel; the set-up of each path, once per tile whatever its size, apart)\n";
+              out << fmt::format("{:<8} {:>8} {:>12} {:>12} {:>12} {:>10} {:>15} {:>13} {:>13} {:>12} {:>12}\n", "figure",
+                                 "pixels", "rgb ns/px", "exact ns/px", "1 nm ns/px", "exact/rgb", "per round",
+                                 "rgb setup ms", "exact setup", "exact dE max", "rgb dE max")
+                  << "  (per round: wall; CPU per round in the JSON)\n";
               std::vector<std::vector<std::string>> cells;
               const std::vector<PaperFigure> figures = paper_figures(o->figure_tile);
               for (std::size_t index = 0; index < figures.size(); ++index) {
@@ -338,43 +352,71 @@ Command add_bench_command(CLI::App& app) {
                 err << "specshade bench: " << f.id << " (" << index + 1 << " of " << figures.size() << ", at " << elapsed()
                     << ")\n";
                 const FigurePathRow r = evaluate_figure_paths(f, settings);
-                out << fmt::format("{:<8} {:>8} {:>12.4g} {:>12.4g} {:>12.4g} {:>10.3f} {:>7.3f}-{:<7.3f} {:>12.3g} {:>12.3g}\n",
-                                   r.figure, r.pixels, r.rgb_ns_per_pixel, r.exact_ns_per_pixel,
-                                   r.brute_force_1nm_ns_per_pixel, r.exact_over_rgb, r.exact_over_rgb_per_round.min,
-                                   r.exact_over_rgb_per_round.max, r.exact_delta_E00_max, r.rgb_delta_E00_max);
+                out << fmt::format(
+                    "{:<8} {:>8} {:>12.4g} {:>12.4g} {:>12.4g} {:>10.3f} {:>7.3f}-{:<7.3f} {:>13.3g} {:>13.3g} {:>12.3g} {:>12.3g}\n",
+                    r.figure, r.pixels, r.rgb_ns_per_pixel, r.exact_ns_per_pixel, r.brute_force_1nm_ns_per_pixel,
+                    r.exact_over_rgb, r.exact_over_rgb_per_round.min, r.exact_over_rgb_per_round.max, r.rgb_setup_ms,
+                    r.exact_setup_ms, r.exact_delta_E00_max, r.rgb_delta_E00_max);
                 j["figures"].push_back({{"figure", r.figure}, {"pixels", r.pixels}, {"rgb_ns_per_pixel", r.rgb_ns_per_pixel},
                                         {"exact_ns_per_pixel", r.exact_ns_per_pixel},
                                         {"brute_force_1nm_ns_per_pixel", r.brute_force_1nm_ns_per_pixel},
+                                        {"rgb_setup_ms", r.rgb_setup_ms},
+                                        {"exact_setup_ms", r.exact_setup_ms},
                                         {"exact_over_rgb", r.exact_over_rgb},
                                         {"exact_over_rgb_per_round", {{"median", r.exact_over_rgb_per_round.median},
                                                                       {"min", r.exact_over_rgb_per_round.min},
                                                                       {"max", r.exact_over_rgb_per_round.max}}},
+                                        {"exact_over_rgb_cpu_per_round", {{"median", r.exact_over_rgb_cpu_per_round.median},
+                                                                          {"min", r.exact_over_rgb_cpu_per_round.min},
+                                                                          {"max", r.exact_over_rgb_cpu_per_round.max}}},
                                         {"exact_dE00_max", r.exact_delta_E00_max},
                                         {"rgb_dE00_max", r.rgb_delta_E00_max}});
                 cells.push_back({r.figure, std::to_string(r.pixels), table_number(r.rgb_ns_per_pixel), table_number(r.exact_ns_per_pixel),
-                                 table_number(r.brute_force_1nm_ns_per_pixel), table_number(r.exact_over_rgb), table_number(r.exact_delta_E00_max)});
+                                 table_number(r.brute_force_1nm_ns_per_pixel), table_number(r.exact_over_rgb),
+                                 table_number(r.exact_over_rgb_per_round.min) + "–" + table_number(r.exact_over_rgb_per_round.max),
+                                 table_number(r.rgb_setup_ms), table_number(r.exact_setup_ms), table_number(r.exact_delta_E00_max)});
               }
               report.add_heading("Paper figures: exact path against the RGB shortcut");
-              report.add_table({"figure", "pixels", "RGB ns/px", "exact ns/px", "1 nm ns/px", "exact ÷ RGB", "exact max ΔE00"}, cells);
+              report.add_paragraph("Shading time per pixel; each path's set-up (once per tile, whatever its size) apart.");
+              report.add_table({"figure", "pixels", "RGB ns/px", "exact ns/px", "1 nm ns/px", "exact ÷ RGB", "per round",
+                                "RGB set-up ms", "exact set-up ms", "exact max ΔE00"},
+                               cells);
             }
             if (has("scaling")) {
               const int w = o->width > 0 ? o->width : 256, h = o->height > 0 ? o->height : 160;
               err << "specshade bench: scaling with lights and image size (at " << elapsed() << ")\n";
               const Scaling scaling = evaluate_scaling(settings, w, h);
-              out << "\n## Scaling: Au + Cu spheres, eq. (12), conductor Fresnel (median and min-max of "
-                  << settings.timing_runs << " interleaved rounds)\n";
-              out << fmt::format("{:<22} {:>7} {:>11} {:>12} {:>21}\n", "path", "lights", "size", "ns/px", "min-max");
+              out << "\n## Scaling: Au + Cu spheres, eq. (12), conductor Fresnel (shading ns per pixel, median and min-max "
+                     "of "
+                  << settings.timing_runs << " interleaved rounds; set-up apart; exact/rgb: the ratio within each round)\n";
+              out << fmt::format("{:<22} {:>7} {:>7} {:>11} {:>10} {:>21} {:>10} {:>10} {:>21} {:>21}\n", "path", "threads",
+                                 "lights", "size", "ns/px", "min-max", "CPU ns/px", "setup ms", "exact/rgb wall",
+                                 "exact/rgb CPU");
               std::map<std::string, SvgSeries> by_lights, by_size;
               const auto add_rows = [&](const std::vector<ScalingRow>& rows, std::map<std::string, SvgSeries>& by,
                                         bool x_is_pixels) {
                 for (const ScalingRow& r : rows) {
-                  out << fmt::format("{:<22} {:>7} {:>5} x {:<4} {:>12.4g} {:>10.4g}-{:<10.4g}\n", r.path, r.lights,
-                                     r.width, r.height, r.ns_per_pixel.median, r.ns_per_pixel.min, r.ns_per_pixel.max);
-                  j["scaling"].push_back({{"path", r.path}, {"lights", r.lights}, {"width", r.width}, {"height", r.height},
-                                          {"ns_per_pixel", r.ns_per_pixel.median}, {"ns_per_pixel_min", r.ns_per_pixel.min},
-                                          {"ns_per_pixel_max", r.ns_per_pixel.max}});
-                  SvgSeries& series = by[r.path];
-                  series.name = r.path;
+                  out << fmt::format("{:<22} {:>7} {:>7} {:>5} x {:<4} {:>10.4g} {:>10.4g}-{:<10.4g} {:>10.4g} {:>10.3g} "
+                                     "{:>7.3f} ({:.3f}-{:.3f}) {:>7.3f} ({:.3f}-{:.3f})\n",
+                                     r.path, r.threads, r.lights, r.width, r.height, r.ns_per_pixel.median, r.ns_per_pixel.min,
+                                     r.ns_per_pixel.max, r.cpu_ns_per_pixel.median, r.setup_ns.median * 1e-6,
+                                     r.exact_over_rgb.median, r.exact_over_rgb.min, r.exact_over_rgb.max,
+                                     r.cpu_exact_over_rgb.median, r.cpu_exact_over_rgb.min, r.cpu_exact_over_rgb.max);
+                  j["scaling"].push_back({{"path", r.path}, {"threads", r.threads}, {"lights", r.lights}, {"width", r.width},
+                                          {"height", r.height}, {"ns_per_pixel", r.ns_per_pixel.median},
+                                          {"ns_per_pixel_min", r.ns_per_pixel.min}, {"ns_per_pixel_max", r.ns_per_pixel.max},
+                                          {"setup_ms", r.setup_ns.median * 1e-6}, {"setup_ms_min", r.setup_ns.min * 1e-6},
+                                          {"setup_ms_max", r.setup_ns.max * 1e-6},
+                                          {"cpu_ns_per_pixel", r.cpu_ns_per_pixel.median},
+                                          {"exact_over_rgb", {{"median", r.exact_over_rgb.median},
+                                                              {"min", r.exact_over_rgb.min},
+                                                              {"max", r.exact_over_rgb.max}}},
+                                          {"exact_over_rgb_cpu", {{"median", r.cpu_exact_over_rgb.median},
+                                                                  {"min", r.cpu_exact_over_rgb.min},
+                                                                  {"max", r.cpu_exact_over_rgb.max}}}});
+                  const std::string name = r.path + (x_is_pixels ? "" : fmt::format(", {} thread{}", r.threads, r.threads == 1 ? "" : "s"));
+                  SvgSeries& series = by[name];
+                  series.name = name;
                   series.x.push_back(x_is_pixels ? static_cast<double>(r.width) * r.height : static_cast<double>(r.lights));
                   series.y.push_back(r.ns_per_pixel.median);
                 }
@@ -395,7 +437,9 @@ Command add_bench_command(CLI::App& app) {
               };
               report.add_heading("Scaling: how each path's cost grows with the work");
               report.add_paragraph(fmt::format("Gold and copper spheres, eq. (12), conductor Fresnel, lights of different "
-                                               "spectra; {} × {} px for the lights, 2 lights for the sizes.", w, h));
+                                               "spectra; {} × {} px for the lights (on 1 thread and on all), 2 lights "
+                                               "for the sizes. Shading time per pixel; the set-up (planning, spectra, "
+                                               "integrals, Fresnel tables) is in the JSON and the text output.", w, h));
               plot(by_lights, "ns per pixel against the number of lights", "lights", false);
               plot(by_size, "ns per pixel against the image size (2 lights)", "pixels (log)", true);
             }

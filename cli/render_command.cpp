@@ -128,7 +128,9 @@ Command add_render_command(CLI::App& app) {
             }
             err << "specshade render: " << scene.width << " x " << scene.height << " on the " << to_string(options.path)
                 << " path in " << seconds << " s (set-up " << r.setup_seconds << " s, pixels " << r.pixel_seconds << " s";
-            if (std::holds_alternative<ExactPath>(options.path)) err << ", " << r.fresnel_tables << " Fresnel tables";
+            if (std::holds_alternative<ExactPath>(options.path))
+              err << ", " << r.fresnel_tables << " Fresnel tables (" << r.fresnel_table_evaluations
+                  << " spectral evaluations, the largest " << r.largest_fresnel_table << " intervals)";
             err << ")";
             if (!pngs.empty()) err << "; " << clipped << " pixels clipped by the " << o->display.mode << " display";
             err << "\n";

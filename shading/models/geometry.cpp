@@ -5,8 +5,6 @@
 
 namespace specshade {
 
-double clamp_cosine(double c) { return c > 0.0 ? std::min(c, 1.0) : 0.0; }  // NaN > 0 is false
-
 ShadingGeometry ShadingGeometry::from_directions(const Eigen::Vector3d& N_in, const Eigen::Vector3d& L_in,
                                                  const Eigen::Vector3d& V_in) {
   ShadingGeometry g;

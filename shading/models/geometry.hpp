@@ -27,7 +27,8 @@ struct ShadingGeometry {
   static ShadingGeometry from_directions(const Eigen::Vector3d& N, const Eigen::Vector3d& L, const Eigen::Vector3d& V);
 };
 
-// Clamps a cosine computed in floating point to [0, 1], mapping NaN to 0.
-double clamp_cosine(double c);
+// Clamps a cosine computed in floating point to [0, 1], mapping NaN to 0 (NaN > 0 is false).
+// Inline: it is called several times per light per pixel.
+inline double clamp_cosine(double c) { return c > 0.0 ? (c < 1.0 ? c : 1.0) : 0.0; }
 
 }  // namespace specshade

@@ -34,10 +34,13 @@ Stencil stencil(int intervals, double u) {
   const int first = std::clamp(i - 1, 0, intervals - 3);
   const double t = s - first;  // position relative to nodes first .. first + 3
   st.first = static_cast<std::size_t>(first);
-  st.w[0] = -(t - 1) * (t - 2) * (t - 3) / 6.0;
-  st.w[1] = t * (t - 2) * (t - 3) / 2.0;
-  st.w[2] = -t * (t - 1) * (t - 3) / 2.0;
-  st.w[3] = t * (t - 1) * (t - 2) / 6.0;
+  // The Lagrange basis on the nodes 0, 1, 2, 3, with the 1/6 and 1/2 as multiplications.
+  constexpr double kSixth = 1.0 / 6.0;
+  const double t1 = t - 1, t2 = t - 2, t3 = t - 3;
+  st.w[0] = -kSixth * (t1 * t2 * t3);
+  st.w[1] = 0.5 * (t * t2 * t3);
+  st.w[2] = -0.5 * (t * t1 * t3);
+  st.w[3] = kSixth * (t * t1 * t2);
   return st;
 }
 
@@ -60,13 +63,14 @@ FresnelIntegralTable FresnelIntegralTable::build(const std::function<Values(doub
     return exact(u * u);
   };
   table.intervals_ = 8;
-  for (int i = 0; i <= table.intervals_; ++i) table.nodes_.push_back(G(static_cast<double>(i) / table.intervals_));
-  const Eigen::Index K = table.nodes_.front().cols();
+  std::vector<Values> nodes;  // while building: G at the nodes, all outputs together
+  for (int i = 0; i <= table.intervals_; ++i) nodes.push_back(G(static_cast<double>(i) / table.intervals_));
+  const Eigen::Index K = nodes.front().cols();
   if (K == 0) throw InvalidArgument("Fresnel table: no outputs to tabulate");
   const Eigen::RowVector3d luminance = CIE1931_RGB_luminance();
   for (;;) {
     Eigen::RowVectorXd max_Y = Eigen::RowVectorXd::Zero(K);
-    for (const Values& v : table.nodes_) max_Y = max_Y.cwiseMax((luminance * v).cwiseAbs());
+    for (const Values& v : nodes) max_Y = max_Y.cwiseMax((luminance * v).cwiseAbs());
     const Eigen::RowVectorXd floor_Y = (1e-12 * max_Y).cwiseMax(1e-300);
     // Midpoints: checked now, and the new nodes if the table has to double.
     std::vector<Values> midpoints;
@@ -75,7 +79,7 @@ FresnelIntegralTable FresnelIntegralTable::build(const std::function<Values(doub
     for (int i = 0; i < table.intervals_; ++i) {
       const double u = (i + 0.5) / table.intervals_;
       Values g = G(u);
-      const Eigen::RowVectorXd error = (interpolate(table.nodes_, table.intervals_, u) - g).cwiseAbs().colwise().maxCoeff();
+      const Eigen::RowVectorXd error = (interpolate(nodes, table.intervals_, u) - g).cwiseAbs().colwise().maxCoeff();
       const Eigen::RowVectorXd Y = (luminance * g).cwiseAbs().cwiseMax(floor_Y);
       worst = std::max(worst, error.cwiseQuotient(Y).maxCoeff());
       midpoints.push_back(std::move(g));
@@ -83,22 +87,29 @@ FresnelIntegralTable FresnelIntegralTable::build(const std::function<Values(doub
     table.achieved_relative_error_ = worst;
     if (worst <= relative_tolerance || 2 * table.intervals_ > max_intervals) break;
     std::vector<Values> doubled;
-    doubled.reserve(2 * table.nodes_.size());
+    doubled.reserve(2 * nodes.size());
     for (int i = 0; i < table.intervals_; ++i) {
-      doubled.push_back(std::move(table.nodes_[static_cast<std::size_t>(i)]));
+      doubled.push_back(std::move(nodes[static_cast<std::size_t>(i)]));
       doubled.push_back(std::move(midpoints[static_cast<std::size_t>(i)]));
     }
-    doubled.push_back(std::move(table.nodes_.back()));
-    table.nodes_ = std::move(doubled);
+    doubled.push_back(std::move(nodes.back()));
+    nodes = std::move(doubled);
     table.intervals_ *= 2;
   }
+  table.outputs_ = K;
+  const std::size_t count = nodes.size();
+  table.nodes_.resize(static_cast<std::size_t>(K) * count * 3);
+  for (Eigen::Index k = 0; k < K; ++k)
+    for (std::size_t i = 0; i < count; ++i)
+      Eigen::Map<Eigen::Vector3d>(table.nodes_.data() + (static_cast<std::size_t>(k) * count + i) * 3) = nodes[i].col(k);
   return table;
 }
 
 RGB FresnelIntegralTable::operator()(double cos_theta, Eigen::Index k) const {
   const Stencil st = stencil(intervals_, std::sqrt(clamp_cosine(cos_theta)));
-  RGB v = st.w[0] * nodes_[st.first].col(k).array();
-  for (int j = 1; j < st.count; ++j) v += st.w[j] * nodes_[st.first + static_cast<std::size_t>(j)].col(k).array();
+  const double* g = nodes_.data() + (static_cast<std::size_t>(k) * static_cast<std::size_t>(intervals_ + 1) + st.first) * 3;
+  RGB v = st.w[0] * Eigen::Map<const Eigen::Array3d>(g);
+  for (int j = 1; j < st.count; ++j) v += st.w[j] * Eigen::Map<const Eigen::Array3d>(g + 3 * j);
   return v;
 }
 

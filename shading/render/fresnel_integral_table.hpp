@@ -34,10 +34,12 @@ class FresnelIntegralTable {
   static FresnelIntegralTable build(const std::function<Values(double cos_theta)>& exact, double relative_tolerance,
                                     int max_intervals = 1 << 14);
 
-  // G_k(c), c clamped to [0, 1] (NaN counts as 0, grazing).
+  // G_k(c), c clamped to [0, 1] (NaN counts as 0, grazing). The per-pixel cost of the exact
+  // path for a metal: one square root, four weights and 12 multiply-adds over 96 contiguous
+  // bytes.
   RGB operator()(double cos_theta, Eigen::Index k = 0) const;
 
-  Eigen::Index outputs() const { return nodes_.empty() ? 0 : nodes_.front().cols(); }
+  Eigen::Index outputs() const { return outputs_; }
   int intervals() const { return intervals_; }
   int evaluations() const { return evaluations_; }  // calls of exact() while building
   // The largest midpoint error divided by its luminance floor, from the last check.
@@ -45,9 +47,12 @@ class FresnelIntegralTable {
 
  private:
   int intervals_ = 0;
+  Eigen::Index outputs_ = 0;
   int evaluations_ = 0;
   double achieved_relative_error_ = 0;
-  std::vector<Values> nodes_;  // G at u_i = i / intervals, i = 0 .. intervals
+  // G_k at u_i = i / intervals, i = 0 .. intervals, output by output: G_k(u_i) channel c at
+  // (k (intervals + 1) + i) 3 + c, so that one lookup reads 4 consecutive nodes of one output.
+  std::vector<double> nodes_;
 };
 
 }  // namespace specshade

@@ -12,6 +12,7 @@
 #include "shading/render/ray_hits.hpp"
 #include "shading/render/render_plan.hpp"
 #include "shading/render/shade.hpp"
+#include "shading/render/thread_cpu_time.hpp"
 #include "spectral/errors.hpp"
 
 namespace specshade {
@@ -34,7 +35,7 @@ struct RenderContext {
 Render blank_render(const Scene& scene) {
   const auto pixels = static_cast<std::size_t>(scene.width) * static_cast<std::size_t>(scene.height);
   return {ImageRGB(scene.width, scene.height), std::vector<std::uint8_t>(pixels, 0), std::vector<std::int32_t>(pixels, -1),
-          std::nullopt, 0, 0, 0};
+          std::nullopt};
 }
 
 // The pixels of one path, for shade_pixels below: background(x, y) where the ray hits nothing,
@@ -124,7 +125,9 @@ void shade_pixels(const RenderContext& c, const Pixels& pixels, Render& out) {
   out.setup_seconds = seconds_since(c.start);
   const auto pixels_start = Clock::now();
   const Scene& scene = c.scene;
+  std::vector<double> cpu_seconds(static_cast<std::size_t>(thread_count(c.threads)), 0.0);
   run_on_threads(c.threads, [&](int first_row, int step) {
+    const double cpu_start = thread_cpu_seconds();
     std::vector<Hit> hits;
     typename Pixels::Scratch scratch = pixels.scratch();
     for (int y = first_row; y < scene.height; y += step) {
@@ -139,8 +142,10 @@ void shade_pixels(const RenderContext& c, const Pixels& pixels, Render& out) {
         out.front_object[index] = hits.empty() ? -1 : hits.front().object;
       }
     }
+    cpu_seconds[static_cast<std::size_t>(first_row)] = thread_cpu_seconds() - cpu_start;
   });
   out.pixel_seconds = seconds_since(pixels_start);
+  for (const double s : cpu_seconds) out.pixel_cpu_seconds += s;
 }
 
 // The exact path, hero wavelengths and the linear basis work on 1 nm over the scene's range.
@@ -161,6 +166,8 @@ Render render_on(const RenderContext& c, const ExactPath& path) {
   const ExactTerms exact(c.scene, p, c.plan, path.tolerance_delta_E00);
   Render out = blank_render(c.scene);
   out.fresnel_tables = exact.table_count();
+  out.fresnel_table_evaluations = exact.table_evaluations();
+  out.largest_fresnel_table = exact.largest_table();
   shade_pixels(c, ExactPixels{p, c.plan, exact}, out);
   return out;
 }

@@ -42,8 +42,11 @@ struct Render {
   std::vector<std::int32_t> front_object; // index into Scene::objects of the nearest hit; -1: none
   std::optional<SpectralImage> spectrum;  // S̄(λ), spectral path with keep_spectrum
   double setup_seconds = 0;   // planning, sampling spectra, integrating products, tables
-  double pixel_seconds = 0;   // shading every pixel
+  double pixel_seconds = 0;   // shading every pixel (wall time)
+  double pixel_cpu_seconds = 0;  // the same, the CPU time of the shading threads summed
   std::size_t fresnel_tables = 0;  // exact path: tables built
+  std::size_t fresnel_table_evaluations = 0;  // exact path: spectral Fresnel integrals made for them
+  int largest_fresnel_table = 0;   // exact path: intervals of the largest table
 };
 
 // Throws InvalidArgument for a scene the renderer cannot evaluate (a light or ambient of zero
