@@ -24,14 +24,39 @@ void check_index(const char* function, double n, double k) {
                           ", k = " + std::to_string(k) + ")");
 }
 
+// Below this magnitude squares and products of two values cannot overflow (or underflow to 0
+// from a normal value): (1e150)² = 1e300 < DBL_MAX.
+constexpr double kSquareSafe = 1e150;
+
 // |a / b|² without a complex division (GCC's careful one is a library call, the bulk of a
-// conductor's cost): both scaled by b's larger component, then |a|² / |b|². Here |a| <= |b|
-// (Re w >= 0, c >= 0), so nothing overflows; b = 0 cannot happen for the indices allowed,
-// and would give the grazing limit 1.
+// conductor's cost): |a|² / |b|², with both scaled by b's larger component first only when a
+// square could overflow or underflow. Here |a| <= |b| (Re w >= 0, c >= 0), so nothing
+// overflows; b = 0 cannot happen for the indices allowed, and would give the grazing limit 1.
 double norm_of_ratio(std::complex<double> a, std::complex<double> b) {
   const double scale = std::max(std::abs(b.real()), std::abs(b.imag()));
   if (!(scale > 0.0)) return 1.0;
+  if (scale < kSquareSafe && scale > 1.0 / kSquareSafe) return std::norm(a) / std::norm(b);
   return std::norm(a / scale) / std::norm(b / scale);
+}
+
+// The principal square root of z = x + iy with y >= 0 (here y = 2nk), without glibc's csqrt
+// and hypot (general-purpose, a third of a conductor's cost): with r = |z|,
+//   x >= 0: Re = √((r + x)/2), Im = y / (2 Re);   x < 0: Im = √((r − x)/2), Re = y / (2 Im),
+// each branch adding two values of the same sign (no cancellation, Kahan's rule). |z| is
+// √(x² + y²), scaled by the larger component when a square could overflow or underflow.
+std::complex<double> sqrt_upper_half_plane(std::complex<double> z) {
+  const double x = z.real(), y = z.imag();
+  const double m = std::max(std::abs(x), y);
+  if (!(m > 0.0)) return {0.0, 0.0};
+  const double r = m < kSquareSafe && m > 1.0 / kSquareSafe
+                       ? std::sqrt(x * x + y * y)
+                       : m * std::sqrt((x / m) * (x / m) + (y / m) * (y / m));
+  if (x >= 0.0) {
+    const double re = std::sqrt(0.5 * (r + x));
+    return {re, y / (2.0 * re)};
+  }
+  const double im = std::sqrt(0.5 * (r - x));
+  return {y / (2.0 * im), im};
 }
 
 }  // namespace
@@ -46,7 +71,7 @@ PolarisedReflectance fresnel_conductor_polarised(double cos_theta, double n_in, 
   const std::complex<double> eta2 = std::complex<double>(n, k) * std::complex<double>(n, k);
   const double sin2 = (1.0 - c) * (1.0 + c);
   // η cos θt = η sqrt(1 − sin²θ/η²) = sqrt(η² − sin²θ) (Born & Wolf; same branch for n, k >= 0).
-  const std::complex<double> w = std::sqrt(eta2 - sin2);
+  const std::complex<double> w = sqrt_upper_half_plane(eta2 - sin2);
   // The denominators vanish only for η² = 1 (c + w) or η = 0 (η²c + w), both excluded above.
   // rs = (c − w)/(c + w), rp = (η²c − w)/(η²c + w) ((η cos θ − cos θt)/(η cos θ + cos θt), times η/η).
   return {clamp_unit(norm_of_ratio(c - w, c + w)), clamp_unit(norm_of_ratio(eta2 * c - w, eta2 * c + w))};
