@@ -21,15 +21,19 @@
 // Y = 100, which an image cannot do without losing its shading); the PNG is exposed so that
 // the brightest pixel's Y is the display's peak, adopted white E.
 //
-// Memory: the cube is read strip by strip (~16 MB of float values at a time; ENVI) — the output
-// (3 floats a pixel, plus 3 doubles a pixel for --png) is the only whole-image buffer. A
-// spectral EXR is read whole by read_spectral_exr (OpenEXR decodes whole files), once.
+// Memory and time: the cube is read strip by strip (~16 MB of float values at a time; ENVI),
+// and each strip's RGB goes to the EXR (ExrRgbStripWriter) on a second thread, compressed
+// there while the next strip is read and converted; only --png keeps a whole-image buffer
+// (3 doubles a pixel, for the display transform). A spectral EXR is read whole by
+// read_spectral_exr (OpenEXR decodes whole files), once.
 // NaN or infinity in a pixel is refused, naming the pixel and the band.
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cctype>
+#include <array>
 #include <chrono>
+#include <future>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -160,14 +164,20 @@ Command add_image_command(CLI::App& app) {
             M.topRows(3) = m.RGB.cast<float>();
             if (display) M.bottomRows(3) = m.CIE_RGB.cast<float>();
 
-            ImageRGB image(static_cast<int>(W), static_cast<int>(H));
+            const RGBColourSpace& space = rgb_colour_space(settings.space);
+            ExrRgbStripWriter exr(o->output, static_cast<int>(W), static_cast<int>(H), o->half ? ExrPixelType::Half : ExrPixelType::Float,
+                                  Chromaticities{space.primary_red_xy, space.primary_green_xy, space.primary_blue_xy, space.white_xy});
             std::vector<Eigen::Array3d> shown(display ? W * H : 0);
             const std::size_t strip_rows = rows_per_strip(*source);  // 16 MB of float
             std::vector<float> strip(strip_rows * W * B);
             Eigen::MatrixXf result(M.rows(), static_cast<Eigen::Index>(strip_rows * W));
+            // Two strips of output RGB: one being written (compressed on OpenEXR's threads) while
+            // the next is read and converted here.
+            std::array<std::vector<float>, 2> rgb_strips;
+            std::future<void> writing;
             const bool progress = !o->quiet && W * H * B > (std::size_t{16} << 20);
             int reported_tenths = 0;
-            for (std::size_t y0 = 0; y0 < H; y0 += strip_rows) {
+            for (std::size_t y0 = 0, k = 0; y0 < H; y0 += strip_rows, ++k) {
               const std::size_t y1 = std::min(H, y0 + strip_rows), n = (y1 - y0) * W;
               const std::span<float> values(strip.data(), n * B);
               source->read_rows(y0, y1, values);
@@ -179,20 +189,22 @@ Command add_image_command(CLI::App& app) {
                   if (!R.col(i).allFinite())
                     throw Error(fmt::format("{}: pixel x = {}, y = {}: its colour is not finite (values beyond the range of "
                                             "float)", o->cube, static_cast<std::size_t>(i) % W, y0 + static_cast<std::size_t>(i) / W));
-              Eigen::Map<Eigen::Matrix3Xf>(image.data() + y0 * W * 3, 3, static_cast<Eigen::Index>(n)) = R.topRows(3);
+              std::vector<float>& rgb = rgb_strips[k % 2];  // its last write was waited for a strip ago
+              rgb.resize(n * 3);
+              Eigen::Map<Eigen::Matrix3Xf>(rgb.data(), 3, static_cast<Eigen::Index>(n)) = R.topRows(3);
               if (display)
                 for (std::size_t i = 0; i < n; ++i) shown[y0 * W + i] = R.col(static_cast<Eigen::Index>(i)).tail<3>().cast<double>().array();
+              if (writing.valid()) writing.get();  // the previous strip, in order (rethrows its error)
+              writing = std::async(std::launch::async, [&exr, &rgb, rows = static_cast<int>(y1 - y0)] { exr.write_rows(rgb, rows); });
               const int tenths = static_cast<int>(10 * y1 / H);
               if (progress && tenths > reported_tenths && y1 < H) {
                 reported_tenths = tenths;
                 err << "specshade image: " << 10 * tenths << " % (" << y1 << " of " << H << " lines)\n" << std::flush;
               }
             }
+            writing.get();
             const double convert_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            write_exr_rgb(o->output, image, o->half ? ExrPixelType::Half : ExrPixelType::Float, [&] {
-              const RGBColourSpace& space = rgb_colour_space(settings.space);
-              return Chromaticities{space.primary_red_xy, space.primary_green_xy, space.primary_blue_xy, space.white_xy};
-            }());
+            exr.commit();
             out << o->output << "\n";
             std::size_t out_of_gamut = 0;
             if (display) {
@@ -214,8 +226,8 @@ Command add_image_command(CLI::App& app) {
             }
             const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             if (!o->quiet) {
-              err << fmt::format("specshade image: {} × {} × {} bands ({:g}-{:g} nm, {}) in {:.3g} s (reading and converting "
-                                 "{:.3g} s, writing {:.3g} s)",
+              err << fmt::format("specshade image: {} × {} × {} bands ({:g}-{:g} nm, {}) in {:.3g} s (reading, converting "
+                                 "and writing the EXR {:.3g} s, then the rest {:.3g} s)",
                                  W, H, B, wl.front(), wl.back(), source->description(), seconds, convert_seconds,
                                  seconds - convert_seconds);
               if (display) err << fmt::format("; {} pixels outside the sRGB display's gamut", out_of_gamut);

@@ -12,6 +12,8 @@
 #include <ImfThreading.h>
 #include <half.h>
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -186,6 +188,80 @@ void write_exr_rgb(const std::string& path, const ImageRGB& image, ExrPixelType 
   storage.reserve(3);
   add_rgb_channels(header, frame_buffer, storage, image, pixel_type);
   write_exr_atomically(path, header, frame_buffer, image.height());
+}
+
+struct ExrRgbStripWriter::File {
+  std::string path;
+  int width = 0, height = 0, written = 0;
+  ExrPixelType pixel_type;
+  AtomicFileWriter writer;
+  Imf::StdOFStream stream;
+  Imf::Header header;
+  std::unique_ptr<Imf::OutputFile> exr;
+
+  File(const std::string& p, int w, int h, ExrPixelType type)
+      : path(p), width(w), height(h), pixel_type(type), writer(p), stream(writer.stream(), p.c_str()), header(w, h) {}
+};
+
+ExrRgbStripWriter::ExrRgbStripWriter(const std::string& path, int width, int height, ExrPixelType pixel_type,
+                                     const Chromaticities& chromaticities) {
+  check_chromaticities(chromaticities, path);
+  if (width < 1 || height < 1)
+    throw InvalidArgument(path + ": an image of " + std::to_string(width) + " x " + std::to_string(height) + " pixels");
+  file_ = std::make_unique<File>(path, width, height, pixel_type);
+  Imf::Header& header = file_->header;
+  header.compression() = Imf::ZIP_COMPRESSION;
+  Imf::addChromaticities(header, to_imf(chromaticities));
+  for (const char* name : {"R", "G", "B"}) header.channels().insert(name, Imf::Channel(imf_type(pixel_type)));
+  try {
+    file_->exr = std::make_unique<Imf::OutputFile>(file_->stream, header, exr_threads());
+  } catch (const std::exception& e) {
+    throw Error(path + ": cannot write OpenEXR file: " + e.what());
+  }
+}
+
+ExrRgbStripWriter::~ExrRgbStripWriter() = default;
+
+int ExrRgbStripWriter::rows_written() const { return file_->written; }
+
+void ExrRgbStripWriter::write_rows(std::span<const float> rgb, int rows) {
+  File& f = *file_;
+  if (rows < 0 || rows > f.height - f.written ||
+      rgb.size() != static_cast<std::size_t>(rows) * static_cast<std::size_t>(f.width) * 3)
+    throw InvalidArgument(fmt::format("{}: {} rows ({} values) after {} of {} rows of {} pixels", f.path, rows, rgb.size(),
+                                      f.written, f.height, f.width));
+  if (rows == 0) return;
+  static constexpr std::array<const char*, 3> names = {"R", "G", "B"};
+  const std::size_t count = static_cast<std::size_t>(rows) * static_cast<std::size_t>(f.width);
+  std::vector<ChannelData> storage;
+  storage.reserve(3);
+  Imf::FrameBuffer frame_buffer;
+  for (std::size_t c = 0; c < 3; ++c) {
+    storage.emplace_back(f.pixel_type, rgb.data() + c, count, 3);
+    // The strip holds rows written .. written + rows - 1: its slice starts at that row.
+    const Imf::Slice strip = storage.back().slice(f.width);
+    frame_buffer.insert(names[c], Imf::Slice::Make(strip.type, strip.base, Imath::V2i(0, f.written), f.width, rows,
+                                                   strip.xStride, strip.yStride));
+  }
+  try {
+    f.exr->setFrameBuffer(frame_buffer);
+    f.exr->writePixels(rows);
+  } catch (const std::exception& e) {
+    throw Error(f.path + ": cannot write OpenEXR file: " + e.what());
+  }
+  f.written += rows;
+}
+
+void ExrRgbStripWriter::commit() {
+  File& f = *file_;
+  if (f.written != f.height)
+    throw Error(fmt::format("{}: {} of {} rows written; the file is not complete", f.path, f.written, f.height));
+  try {
+    f.exr.reset();  // writes the line-offset table
+  } catch (const std::exception& e) {
+    throw Error(f.path + ": cannot write OpenEXR file: " + e.what());
+  }
+  f.writer.commit();
 }
 
 void write_exr_scalar(const std::string& path, std::span<const float> values, int width, int height,

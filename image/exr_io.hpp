@@ -19,6 +19,7 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
@@ -58,6 +59,31 @@ struct ExrRgbImage {
 // naming the path when the file cannot be written.
 void write_exr_rgb(const std::string& path, const ImageRGB& image, ExrPixelType pixel_type,
                    const Chromaticities& chromaticities);
+
+// An RGB OpenEXR file (ZIP, as write_exr_rgb) written a strip of rows at a time, top row
+// first, for images made strip by strip (`specshade image`): the whole image is never held,
+// and a strip is compressed (on OpenEXR's thread pool) while the caller, on another thread,
+// makes the next one. The file appears at path only on commit(), through AtomicFileWriter;
+// a writer destroyed before that leaves nothing behind. Calls must not overlap.
+class ExrRgbStripWriter {
+ public:
+  ExrRgbStripWriter(const std::string& path, int width, int height, ExrPixelType pixel_type,
+                    const Chromaticities& chromaticities);
+  ~ExrRgbStripWriter();
+  ExrRgbStripWriter(const ExrRgbStripWriter&) = delete;
+  ExrRgbStripWriter& operator=(const ExrRgbStripWriter&) = delete;
+
+  // The next `rows` rows: rows × width pixels of interleaved R, G, B. Throws InvalidArgument
+  // for a size that does not fit, Error naming the path when writing fails.
+  void write_rows(std::span<const float> rgb, int rows);
+  int rows_written() const;
+  // Throws Error unless every row was written; then flushes and renames into place.
+  void commit();
+
+ private:
+  struct File;
+  std::unique_ptr<File> file_;
+};
 
 // Writes a one-channel 32-bit float OpenEXR file of values (width × height, row-major from
 // the top row; e.g. a ΔE00 map): channel "Y", which viewers show as grey, and the string
