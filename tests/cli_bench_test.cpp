@@ -55,23 +55,38 @@ TEST_F(CliBench, QuickRunReportsProgress) {
     EXPECT_NE(out.find(shown), std::string::npos) << shown << "\n" << out;
 }
 
-// --sections scaling: the three paths on the conductor scene with 1, 2, 4, 8 lights, then at
-// four sizes; two plots in the report.
+// --sections scaling: the three paths on the conductor scene with 1, 2, 4, 8 lights on 1 and on
+// --threads threads, then at four sizes; set-up, CPU time and the exact/RGB ratios beside;
+// two plots in the report.
 TEST_F(CliBench, ScalingWithLightsAndImageSize) {
   std::string out, err;
-  ASSERT_EQ(run_bench_cli({"bench", "--sections", "scaling", "--width", "32", "--height", "20", "--repeats", "1", "--json",
-                           path("scaling.json"), "--report", path("scaling_report")},
+  ASSERT_EQ(run_bench_cli({"bench", "--sections", "scaling", "--width", "32", "--height", "20", "--repeats", "1",
+                           "--threads", "2", "--json", path("scaling.json"), "--report", path("scaling_report")},
                           &out, &err),
             0)
       << err;
   std::ifstream in(path("scaling.json"));
   const nlohmann::json j = nlohmann::json::parse(in);
-  ASSERT_EQ(j["scaling"].size(), 24u);
+  ASSERT_EQ(j["scaling"].size(), 36u);  // 3 paths × 4 light counts × 2 thread counts, then 3 × 4 sizes
   const std::vector<std::size_t> lights{1, 1, 1, 2, 2, 2, 4, 4, 4, 8, 8, 8};
-  for (std::size_t i = 0; i < 12; ++i) EXPECT_EQ(j["scaling"][i]["lights"].get<std::size_t>(), lights[i]) << i;
-  EXPECT_EQ(j["scaling"][12]["width"].get<int>(), 8);   // a quarter of 32
-  EXPECT_EQ(j["scaling"][21]["width"].get<int>(), 64);  // twice
-  for (const auto& r : j["scaling"]) EXPECT_GT(r["ns_per_pixel"].get<double>(), 0.0) << r;
+  for (std::size_t i = 0; i < 24; ++i) {
+    EXPECT_EQ(j["scaling"][i]["lights"].get<std::size_t>(), lights[i % 12]) << i;
+    EXPECT_EQ(j["scaling"][i]["threads"].get<int>(), i < 12 ? 1 : 2) << i;
+  }
+  EXPECT_EQ(j["scaling"][24]["width"].get<int>(), 8);   // a quarter of 32
+  EXPECT_EQ(j["scaling"][33]["width"].get<int>(), 64);  // twice
+  for (const auto& r : j["scaling"]) {
+    EXPECT_GT(r["ns_per_pixel"].get<double>(), 0.0) << r;
+    EXPECT_GT(r["cpu_ns_per_pixel"].get<double>(), 0.0) << r;
+    EXPECT_GT(r["setup_ms"].get<double>(), 0.0) << r;
+    EXPECT_GT(r["exact_over_rgb_cpu"]["median"].get<double>(), 0.0) << r;
+  }
+  // The ratio of a scene is the one of its exact row over its RGB row within the round (1 round).
+  const auto& rgb = j["scaling"][0];
+  const auto& exact = j["scaling"][1];
+  EXPECT_EQ(exact["path"], "exact");
+  EXPECT_NEAR(exact["exact_over_rgb"]["median"].get<double>(),
+              exact["ns_per_pixel"].get<double>() / rgb["ns_per_pixel"].get<double>(), 1e-9);
   std::ifstream report(path("scaling_report/index.html"));
   const std::string html((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
   EXPECT_NE(html.find("against the number of lights"), std::string::npos);

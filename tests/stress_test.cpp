@@ -721,7 +721,9 @@ TEST(Stress, AnalyticLimits) {
   }
   for (const double n : {1.0 + 1e-15, 1.0 - 1e-15, 1.5, 0.2, 1e100, 1e-100}) {
     for (const double k : {0.0, kDenormal, 1e-300}) {
-      EXPECT_NEAR(fresnel_conductor(1.0, n, k), normal_incidence_reflectance(n, k), 1e-16) << n << " " << k;
+      // |c − w|² / |c + w|² against ((n − 1)² + k²) / ((n + 1)² + k²): the same value, rounded in
+      // a different order (a few units in the last place: 2 ulp of 0.444 for n = 0.2).
+      EXPECT_NEAR(fresnel_conductor(1.0, n, k), normal_incidence_reflectance(n, k), 4e-16) << n << " " << k;
       EXPECT_NEAR(fresnel_conductor(0.0, n, k), 1.0, 1e-15) << n << " " << k;
     }
     const double R0 = std::pow((n - 1) / (n + 1), 2);
