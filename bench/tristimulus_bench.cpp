@@ -6,14 +6,19 @@
 //
 // The ratio to compare is items_per_second of BM_Batch_* / BM_PlainEigenProduct at equal
 // bands and spectra.
+//
+// BM_PackedFloat32Image is the C++ side of bench/python_bench.py (Python against C++).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
 #include <random>
+#include <span>
+#include <vector>
 
 #include "spectral/illuminants.hpp"
 #include "spectral/tristimulus.hpp"
+#include "spectral/tristimulus_cache.hpp"
 
 namespace specshade {
 namespace {
@@ -108,11 +113,37 @@ void BM_Weights_ASTME308_10nm(benchmark::State& state) {
   }
 }
 
+// What the Python module's spectra_to_XYZ does with an image: 1024 x 1024 float32 spectra of
+// 81 bands (380-780 nm at 5 nm, C order as numpy holds them) with its defaults (D65, CIE 1931
+// 2°, ASTM E308 on 360-780 nm at 5 nm: the weights moved onto the 81 bands, from the same
+// cache), through the same library call (XYZ_from_packed), on one thread. bench/python_bench.py
+// runs this beside the Python call and prints the ratio of their throughputs.
+void BM_PackedFloat32Image(benchmark::State& state) {
+  constexpr std::size_t kPixels = std::size_t{1024} * 1024, kBands = 81;
+  TristimulusWeightsKey key;
+  key.illuminant_name = "D65";
+  for (std::size_t i = 0; i < kBands; ++i) key.sample_wavelengths_nm.push_back(380.0 + 5.0 * static_cast<double>(i));
+  const auto weights = tristimulus_weights_cache().get(key);
+  std::vector<float> values(kPixels * kBands);
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  for (float& v : values) v = u(rng);
+  std::vector<double> XYZ(3 * kPixels);
+  for (auto _ : state) {
+    XYZ_from_packed(std::span<const float>(values), *weights, XYZ);
+    benchmark::DoNotOptimize(XYZ.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(kPixels));
+  state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(kPixels * kBands * sizeof(float)));
+}
+
 BENCHMARK(BM_PlainEigenProduct)->Arg(81)->Arg(471)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Batch<TristimulusMethod::Integration>)->Name("BM_Batch_Integration")->Arg(81)->Arg(471)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Batch<TristimulusMethod::ASTME308>)->Name("BM_Batch_ASTME308")->Arg(81)->Arg(471)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Batch_MsdsFromNative10nm)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Weights_ASTME308_10nm)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PackedFloat32Image)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace specshade

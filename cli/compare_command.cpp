@@ -6,7 +6,6 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
-#include <nlohmann/json.hpp>
 
 #include "image/atomic_write.hpp"
 #include "image/exr_io.hpp"
@@ -15,6 +14,7 @@
 #include "cli/output_chromaticities.hpp"
 #include "cli/output_paths.hpp"
 #include "analysis/comparison.hpp"
+#include "analysis/comparison_json.hpp"
 #include "analysis/figure_sheets.hpp"
 #include "report/heat_map.hpp"
 #include "report/html_report.hpp"
@@ -39,38 +39,6 @@ struct CompareOptions {
 };
 
 std::string report_number(double v) { return fmt::format("{:.4g}", v); }
-
-nlohmann::json statistics_json(const ErrorStatistics& st) {
-  return {{"dE00", {{"mean", st.mean}, {"median", st.median}, {"p95", st.p95}, {"max", st.max}}},
-          {"pixels", st.count},
-          {"pixels_above_1", static_cast<std::size_t>(std::llround(st.share_above_1 * static_cast<double>(st.count)))},
-          {"share_above_1", st.share_above_1}};
-}
-
-nlohmann::json white_json(const Eigen::Vector3d& XYZ) { return {XYZ.x(), XYZ.y(), XYZ.z()}; }
-
-nlohmann::json measure_json(const ErrorMeasure& m, const Scene& scene) {
-  nlohmann::json j = statistics_json(m.statistics);
-  j["reference_white_XYZ"] = white_json(m.reference_white_XYZ);
-  j["test_white_XYZ"] = white_json(m.test_white_XYZ);
-  nlohmann::json objects = nlohmann::json::array();
-  for (std::size_t i = 0; i < m.per_object.size(); ++i) {
-    nlohmann::json o = statistics_json(m.per_object[i]);
-    o["object"] = scene.objects[i].name;
-    objects.push_back(std::move(o));
-  }
-  j["per_object"] = std::move(objects);
-  return j;
-}
-
-// Today's keys are the absolute difference; "adapted" holds the same for the adapted one.
-nlohmann::json metrics(const ErrorSplit& s, const Scene& scene) {
-  nlohmann::json j = measure_json(s.absolute, scene);
-  j["reference"] = s.reference;
-  j["test"] = s.test;
-  j["adapted"] = measure_json(s.adapted, scene);
-  return j;
-}
 
 std::vector<std::string> row(const std::string& name, const std::string& white, const ErrorStatistics& st) {
   return {name, white, report_number(st.mean), report_number(st.median), report_number(st.p95), report_number(st.max),
@@ -259,18 +227,7 @@ Command add_compare_command(CLI::App& app) {
               create_output_directory(o->exr, "EXR");
               exrs = write_exrs(o->exr, scene, c);
             }
-            if (!o->json.empty()) {
-              nlohmann::json approximations = nlohmann::json::array();
-              for (const auto& a : c.approximations) approximations.push_back({{"name", a.name}, {"description", a.description}});
-              const nlohmann::json j{{"scene", o->scene},
-                                     {"rgb_lights", to_string(c.assumption)},
-                                     {"comparisons",
-                                      {{"spectral_vs_rgb", metrics(c.total, scene)},
-                                       {"light_assumption", metrics(c.light_assumption, scene)},
-                                       {"spectral_products", metrics(c.spectral_products, scene)}}},
-                                     {"approximations", approximations}};
-              write_file_atomically(o->json, j.dump(2) + "\n");
-            }
+            if (!o->json.empty()) write_file_atomically(o->json, comparison_metrics_json(c, scene, o->scene));
             out << (std::filesystem::path(o->report) / "index.html").string() << "\n";
             for (const std::string& exr : exrs) out << exr << "\n";
             const auto& st = c.total.absolute.statistics;

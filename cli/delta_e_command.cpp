@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <map>
 #include <memory>
+#include <tuple>
 #include <nlohmann/json.hpp>
 
 #include "analysis/error_statistics.hpp"
@@ -59,14 +60,14 @@ std::pair<double, double> parse_cmc(const std::string& text) {
   }
 }
 
-ColourDifferenceTerms difference(const DeltaEOptions& o, const Eigen::Vector3d& reference, const Eigen::Vector3d& test) {
-  if (o.formula == "cie1976") return delta_E_CIE1976_terms(reference, test);
-  if (o.formula == "cie1994") return delta_E_CIE1994_terms(reference, test);
-  if (o.formula == "cmc") {
-    const auto [l, c] = parse_cmc(o.cmc);
-    return delta_E_CMC_terms(reference, test, l, c);
-  }
-  return delta_E_CIE2000_terms(reference, test, o.k_L, o.k_C, o.k_H);
+// The formula's parameters from the options (--cmc for cmc, --kl/--kc/--kh for cie2000).
+DeltaEParameters difference_parameters(const DeltaEOptions& o, DeltaEMethod method) {
+  DeltaEParameters p;
+  if (method == DeltaEMethod::CMC) std::tie(p.l, p.c) = parse_cmc(o.cmc);
+  p.k_L = o.k_L;
+  p.k_C = o.k_C;
+  p.k_H = o.k_H;
+  return p;
 }
 
 // For each test sample (in the test file's order), the index of its reference sample.
@@ -104,8 +105,8 @@ std::vector<std::size_t> matched_references(const DeltaEOptions& o, const MultiS
 }
 
 // The names of the three terms as the formula defines them.
-std::array<std::string, 3> term_names(const std::string& formula) {
-  if (formula == "cie2000") return {"dL_prime", "dC_prime", "dH_prime"};
+std::array<std::string, 3> term_names(DeltaEMethod method) {
+  if (method == DeltaEMethod::CIE2000) return {"dL_prime", "dC_prime", "dH_prime"};
   return {"dL", "dC", "dH"};
 }
 
@@ -121,8 +122,17 @@ Command add_delta_e_command(CLI::App& app) {
   sub->add_option("--match", o->match, "auto (by name when both sets have names), name or order")
       ->check(CLI::IsMember({"auto", "name", "order"}))
       ->capture_default_str();
-  sub->add_option("--method", o->formula, "Colour difference: cie2000, cie1994, cie1976 or cmc")
-      ->check(CLI::IsMember({"cie2000", "cie1994", "cie1976", "cmc"}, CLI::ignore_case))
+  sub->add_option("--method", o->formula, "Colour difference: cie2000, cie1994, cie1976 or cmc (any case)")
+      ->transform(CLI::Validator(
+          [](std::string& name) {  // to the canonical name, or the library's message naming the nearest
+            try {
+              name = to_string(parse_delta_E_method(name));
+              return std::string();
+            } catch (const InvalidArgument& e) {
+              return std::string(e.what());
+            }
+          },
+          "METHOD"))
       ->capture_default_str();
   sub->add_option("--cmc", o->cmc, "CMC l:c (2:1 acceptability, 1:1 perceptibility)")->capture_default_str();
   sub->add_option("--kl", o->k_L, "CIEDE2000 k_L")->check(CLI::PositiveNumber)->capture_default_str();
@@ -136,11 +146,11 @@ Command add_delta_e_command(CLI::App& app) {
   sub->add_option("TEST", o->test, "Test spectra (file, '-' or built-in set)")->required();
   return {sub, [o](std::ostream& out, std::ostream& err) {
             check_output_file("-o", o->output.empty() ? "-" : o->output);
-            std::transform(o->formula.begin(), o->formula.end(), o->formula.begin(),
-                           [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+            const DeltaEMethod method = parse_delta_E_method(o->formula);
+            o->formula = to_string(method);
             if (o->colour.illuminants.size() != 1)
               throw InvalidArgument("delta-e: --illuminant takes one illuminant (use --test-illuminant for the test set's)");
-            if (o->formula == "cmc") parse_cmc(o->cmc);
+            const DeltaEParameters parameters = difference_parameters(*o, method);
             const ColourSettings settings = colour_settings(o->colour);
             InputDiagnostics diagnostics;
             const auto light = load_illuminants(o->colour, diagnostics).front();
@@ -160,14 +170,15 @@ Command add_delta_e_command(CLI::App& app) {
             std::vector<SampleDifference> rows;
             std::vector<double> delta_E;
             for (std::size_t i = 0; i < test_colours.size(); ++i) {
-              rows.push_back({test_colours[i].sample, difference(*o, reference_colours[indices[i]].Lab, test_colours[i].Lab)});
+              rows.push_back({test_colours[i].sample,
+                              delta_E_terms(method, reference_colours[indices[i]].Lab, test_colours[i].Lab, parameters)});
               delta_E.push_back(rows.back().terms.delta_E);
             }
             const ErrorStatistics summary = error_statistics(delta_E);
             const auto worst = std::max_element(rows.begin(), rows.end(), [](const auto& a, const auto& b) {
               return a.terms.delta_E < b.terms.delta_E;
             });
-            const auto names = term_names(o->formula);
+            const auto names = term_names(method);
 
             std::string text;
             if (o->format == "json") {
@@ -189,8 +200,8 @@ Command add_delta_e_command(CLI::App& app) {
                                  {"match", o->match},
                                  {"reference", o->reference},
                                  {"test", o->test}};
-              if (o->formula == "cmc") settings_json["cmc"] = o->cmc;
-              if (o->formula == "cie2000") settings_json["k_L_k_C_k_H"] = {o->k_L, o->k_C, o->k_H};
+              if (method == DeltaEMethod::CMC) settings_json["cmc"] = o->cmc;
+              if (method == DeltaEMethod::CIE2000) settings_json["k_L_k_C_k_H"] = {o->k_L, o->k_C, o->k_H};
               text = json{{"settings", settings_json},
                           {"samples", samples},
                           {"summary",

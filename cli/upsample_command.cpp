@@ -1,10 +1,13 @@
 // `specshade upsample (RGB_FILE | --rgb R,G,B) --space srgb --method jakob2019 -o spectra.csv`:
 // linear RGB triples to reflectance spectra (spectral/upsampling/upsampling.hpp), written as
 // the CSV `colour` reads (a wavelength column, one column per input, samples as columns).
+// `specshade upsample --write-jakob-table SPACE OUT` fits the Jakob & Hanika table of SPACE
+// and writes it as its data file (spectral/upsampling/jakob2019_table_file.hpp).
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -18,6 +21,8 @@
 #include "spectral/io/delimited_text.hpp"
 #include "spectral/io/text_input.hpp"
 #include "spectral/nearest_name.hpp"
+#include "spectral/upsampling/jakob2019.hpp"
+#include "spectral/upsampling/jakob2019_table_file.hpp"
 #include "spectral/upsampling/upsampling.hpp"
 #include "spectral/upsampling/upsampling_space.hpp"
 
@@ -32,6 +37,7 @@ struct UpsampleOptions {
   std::string method = "jakob2019";
   double interval_nm = 1.0;
   std::string output;
+  std::vector<std::string> write_jakob_table;  // SPACE OUT
 };
 
 struct UpsampleInputs {
@@ -126,6 +132,25 @@ UpsampleInputs upsample_inputs(const UpsampleOptions& o) {
   return inputs;
 }
 
+std::string lower_case(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return text;
+}
+
+// --write-jakob-table SPACE OUT: the table fitted here (not the shipped one), as its data file.
+void write_jakob_table(const std::string& space_name, const std::string& path, std::ostream& err) {
+  check_output_file("--write-jakob-table", path);
+  const UpsamplingSpace& space = upsampling_space(lower_case(space_name));
+  const auto start = std::chrono::steady_clock::now();
+  const Jakob2019Table table(space, Jakob2019Options{});
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  write_text_output(path, jakob2019_table_text(table), err);
+  err << fmt::format("specshade: note: {}: the jakob2019 table of {} (3 x {}^3 nodes, fitted in {:.2f} s); the "
+                     "library embeds it from data/{} at its next build\n",
+                     path, space.name, table.options().resolution, seconds, jakob2019_table_path(space.name));
+}
+
 std::string upsample_csv(const MultiSpectralDistributions& spectra, const std::vector<double>& wavelengths_nm) {
   std::string text = "wavelength_nm";
   for (const std::string& label : spectra.labels()) text += "," + csv_field(label);
@@ -155,6 +180,13 @@ Command add_upsample_command(CLI::App& app) {
                       },
                       "R,G,B"));
   file->excludes(rgb);
+  auto* table = sub->add_option("--write-jakob-table", o->write_jakob_table,
+                                "Fit the jakob2019 coefficient table of SPACE and write it to OUT (its data file, "
+                                "data/upsampling/jakob2019_SPACE.csv), instead of upsampling")
+                    ->expected(2)
+                    ->type_name("SPACE OUT")
+                    ->check(CLI::IsMember(upsampling_space_names(), CLI::ignore_case).application_index(0));
+  table->excludes(file)->excludes(rgb);
   sub->add_option("--space", o->space, "RGB colour space of the input")
       ->check(CLI::IsMember(upsampling_space_names(), CLI::ignore_case))
       ->capture_default_str();
@@ -166,15 +198,16 @@ Command add_upsample_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("-o,--output", o->output, "Output CSV ('-' or none: standard output)");
   sub->callback([o] {
-    if (o->rgb_file.empty() && o->rgb.empty()) throw CLI::RequiredError("RGB_FILE or --rgb");
+    if (o->rgb_file.empty() && o->rgb.empty() && o->write_jakob_table.empty())
+      throw CLI::RequiredError("RGB_FILE, --rgb or --write-jakob-table");
   });
-  return {sub, [o](std::ostream& out, std::ostream&) {
+  return {sub, [o](std::ostream& out, std::ostream& err) {
+            if (!o->write_jakob_table.empty())
+              return write_jakob_table(o->write_jakob_table[0], o->write_jakob_table[1], err);
             if (!o->output.empty() && !is_standard_output(o->output)) check_output_file("--output", o->output);
             const UpsampleInputs inputs = upsample_inputs(*o);
             const UpsamplingMethod method = parse_upsampling_method(o->method);
-            std::string space = o->space;
-            std::transform(space.begin(), space.end(), space.begin(),
-                           [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+            const std::string space = lower_case(o->space);
             const MultiSpectralDistributions spectra = rgb_to_spectra(inputs.rgb, space, method, inputs.names);
             const SpectralShape shape{kUpsamplingShape.start_nm, kUpsamplingShape.end_nm, o->interval_nm};
             write_text_output(o->output, upsample_csv(spectra, shape.wavelengths_nm()), out);

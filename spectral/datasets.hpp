@@ -11,10 +11,15 @@
 
 namespace specshade {
 
-// Paths relative to data/, sorted: "cmfs/cie1931_xyz_2deg.csv", "metals/Au.csv", ...
+// Paths relative to data/ of the spectral datasets, sorted: "cmfs/cie1931_xyz_2deg.csv",
+// "metals/Au.csv", ... (every embedded file but the tables of other kinds: the Jakob & Hanika
+// coefficient tables, '# kind: jakob2019-coefficients', upsampling/jakob2019_table_file.hpp).
 std::vector<std::string> dataset_paths();
 
-// The bytes of one dataset file. Throws InvalidArgument for an unknown path.
+// Paths relative to data/ of every embedded file, sorted: the datasets and the other tables.
+std::vector<std::string> data_file_paths();
+
+// The bytes of one embedded file. Throws InvalidArgument for an unknown path.
 std::string_view dataset_text(std::string_view path);
 
 // The parsed dataset (cached; thread-safe). Throws InvalidArgument for an unknown path.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <span>
+#include <type_traits>
 #include <vector>
 
 #include "spectral/integration/astm_e2022.hpp"
@@ -148,11 +150,29 @@ Eigen::Matrix3Xd msds_to_XYZ(const MultiSpectralDistributions& samples, const Tr
   check_weights(weights);
   const std::vector<double>& w = weights.wavelengths_nm;
   if (same_wavelengths(samples.wavelengths_nm(), w)) return checked(per_sample_product(weights.matrix, samples.values()));
+  const TristimulusWeights folded =
+      tristimulus_weights_on(weights, samples.wavelengths_nm(), samples.interpolation(), samples.extrapolation());
+  return checked(per_sample_product(folded.matrix, samples.values()));
+}
+
+TristimulusWeights tristimulus_weights_on(const TristimulusWeights& weights, const std::vector<double>& wavelengths_nm,
+                                          Interpolation interpolation, Extrapolation extrapolation) {
+  check_weights(weights);
+  if (same_wavelengths(wavelengths_nm, weights.wavelengths_nm)) return weights;
+  if (wavelengths_nm.empty()) throw InvalidArgument("samples: no wavelengths");
+  for (std::size_t i = 0; i < wavelengths_nm.size(); ++i) {
+    if (!std::isfinite(wavelengths_nm[i]))
+      throw InvalidArgument("samples: non-finite wavelength at index " + std::to_string(i));
+    if (i > 0 && !(wavelengths_nm[i] > wavelengths_nm[i - 1]))
+      throw InvalidArgument("samples: wavelengths must be strictly increasing, got " + std::to_string(wavelengths_nm[i - 1]) +
+                            " then " + std::to_string(wavelengths_nm[i]) + " nm");
+  }
   // Resampling is linear: W · (M · V) = (W · M) · V with M the interpolation matrix.
-  const Eigen::MatrixXd M =
-      resampling_matrix(samples.wavelengths_nm(), samples.interpolation(), samples.extrapolation(), w);
-  const Eigen::Matrix3Xd folded = weights.matrix * M;
-  return checked(per_sample_product(folded, samples.values()));
+  TristimulusWeights folded{weights.name + " on the samples' wavelengths", spanning_shape(wavelengths_nm), wavelengths_nm,
+                            weights.matrix * resampling_matrix(wavelengths_nm, interpolation, extrapolation,
+                                                               weights.wavelengths_nm),
+                            weights.k};
+  return folded;
 }
 
 Eigen::Matrix3Xd XYZ_from_sampled(const Eigen::Ref<const Eigen::MatrixXd>& values_on_shape,
@@ -164,6 +184,50 @@ Eigen::Matrix3Xd XYZ_from_sampled(const Eigen::Ref<const Eigen::MatrixXd>& value
   // A NaN or Inf in the input makes its column non-finite, which checked() reports: one pass
   // over the 3 x N result instead of a second pass over the bands x N input.
   return checked(per_sample_product(weights.matrix, values_on_shape));
+}
+
+namespace {
+
+// Spectra per block of XYZ_from_packed: float input is widened to double this many at a
+// time (512 x 81 bands = 330 kB, within a core's L2 cache, so the widened block is read
+// back from the cache). The product costs the same per spectrum whatever the block size.
+constexpr std::size_t kPackedBlockSpectra = 512;
+
+template <class Value>
+void packed_to_XYZ(std::span<const Value> values, const TristimulusWeights& weights, std::span<double> XYZ) {
+  check_weights(weights);
+  const std::size_t bands = weights.wavelengths_nm.size();
+  if (bands == 0 || values.size() % bands != 0)
+    throw InvalidArgument("tristimulus values: " + std::to_string(values.size()) + " values are not whole spectra of " +
+                          std::to_string(bands) + " wavelengths of " + weights.name);
+  const std::size_t count = values.size() / bands;
+  if (XYZ.size() != 3 * count)
+    throw InvalidArgument("tristimulus values: room for " + std::to_string(XYZ.size()) + " values, " +
+                          std::to_string(3 * count) + " needed for " + std::to_string(count) + " spectra");
+  const auto rows = static_cast<Eigen::Index>(bands);
+  Eigen::MatrixXd widened;
+  for (std::size_t first = 0; first < count; first += kPackedBlockSpectra) {
+    const auto n = static_cast<Eigen::Index>(std::min(kPackedBlockSpectra, count - first));
+    // C order (..., bands) is column-major bands x spectra: one column per spectrum.
+    const Eigen::Map<const Eigen::Matrix<Value, Eigen::Dynamic, Eigen::Dynamic>> block(values.data() + first * bands, rows, n);
+    Eigen::Map<Eigen::Matrix3Xd> out(XYZ.data() + 3 * first, 3, n);
+    if constexpr (std::is_same_v<Value, double>) {
+      out = checked(per_sample_product(weights.matrix, Eigen::Ref<const Eigen::MatrixXd>(block)));
+    } else {
+      widened = block.template cast<double>();
+      out = checked(per_sample_product(weights.matrix, Eigen::Ref<const Eigen::MatrixXd>(widened)));
+    }
+  }
+}
+
+}  // namespace
+
+void XYZ_from_packed(std::span<const float> values, const TristimulusWeights& weights, std::span<double> XYZ) {
+  packed_to_XYZ(values, weights, XYZ);
+}
+
+void XYZ_from_packed(std::span<const double> values, const TristimulusWeights& weights, std::span<double> XYZ) {
+  packed_to_XYZ(values, weights, XYZ);
 }
 
 }  // namespace specshade

@@ -6,7 +6,7 @@
 // (3 x bands) on a spectral shape: tristimulus = W · (sample values on the shape). Computing W
 // can be expensive (ASTM E2022 at 10 / 20 nm); build a TristimulusWeights once per (CMFs,
 // illuminant, method, shape) and keep it: every conversion below only aligns the sample and
-// multiplies.
+// multiplies. (tristimulus_cache.hpp keeps them for callers whose settings come per call.)
 //
 // Methods:
 // - Integration: CMFs and illuminant aligned to the shape, each with its own interpolation and
@@ -36,8 +36,10 @@
 // range added to the weights of its first / last wavelength).
 
 #include <Eigen/Core>
+#include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "spectral/cmfs.hpp"
 #include "spectral/integration/tristimulus_weights.hpp"
@@ -80,5 +82,26 @@ Eigen::Matrix3Xd msds_to_XYZ(const MultiSpectralDistributions& samples, const Tr
 // Throws InvalidArgument for a wrong row count or non-finite values.
 Eigen::Matrix3Xd XYZ_from_sampled(const Eigen::Ref<const Eigen::MatrixXd>& values_on_shape,
                                   const TristimulusWeights& weights);
+
+// The weights moved onto samples tabulated at wavelengths_nm (strictly increasing) with the
+// given interpolation and extrapolation: W · M, M the resampling of those wavelengths onto
+// weights.wavelengths_nm, so that tristimulus = result.matrix · (values at wavelengths_nm).
+// This is the matrix msds_to_XYZ multiplies by (weights itself when the wavelengths are the
+// weights' own): converting with it gives msds_to_XYZ's result to the last bit. Throws
+// InvalidArgument for wavelengths that are empty, not finite or not strictly increasing.
+TristimulusWeights tristimulus_weights_on(const TristimulusWeights& weights, const std::vector<double>& wavelengths_nm,
+                                          Interpolation interpolation = Interpolation::Auto,
+                                          Extrapolation extrapolation = Extrapolation::Constant);
+
+// Spectra packed one after another in memory (C order (..., bands), numpy's: spectrum i at
+// values[i * bands .. (i + 1) * bands), bands = weights.wavelengths_nm.size()), on the weights'
+// wavelengths; their tristimulus values into XYZ (3 per spectrum, in the same order). float
+// values are widened to double a block of spectra at a time (no copy of the whole input).
+// Each spectrum's result is XYZ_from_sampled's for its column, whatever the count and the
+// block it falls in. One thread; callers split large arrays between threads themselves.
+// Throws InvalidArgument when values.size() is not a multiple of bands, XYZ.size() is not
+// 3 per spectrum, or a result is non-finite (a NaN or Inf among the values).
+void XYZ_from_packed(std::span<const float> values, const TristimulusWeights& weights, std::span<double> XYZ);
+void XYZ_from_packed(std::span<const double> values, const TristimulusWeights& weights, std::span<double> XYZ);
 
 }  // namespace specshade

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -341,6 +342,48 @@ TEST(CgatsReader, NonFiniteAndOutOfRangeValues) {
       "END_DATA\n",
       "subnormal.ti3");
   EXPECT_EQ(subnormal.distributions.values()(0, 0), std::numeric_limits<double>::denorm_min());
+}
+
+// Sets of plain fields are read in place, the others tokenized: both give the same table.
+// Here each set is written twice, the second time so that it is tokenized (no blank after a
+// quoted string, or a doubled quote in one).
+TEST(CgatsReader, SetsReadInPlaceAndTokenizedAgree) {
+  const auto read = [](const std::string& sets) {
+    return read_cgats_text("CTI3\nBEGIN_DATA_FORMAT\nSAMPLE_ID SAMPLE_NAME SPEC_410 SPEC_400 LAB_L\nEND_DATA_FORMAT\n"
+                           "BEGIN_DATA\n" + sets + "END_DATA\n",
+                           "sets.ti3");
+  };
+  const SpectralTable in_place = read(
+      "1 \"red\" 0.25 +.5 n/a\r\n"
+      "2\tgreen\t1e-1\t2.5E-1 50   # a comment\n"
+      "\n"
+      "3 \"\" 4.9e-324 -0 \"END_DATA\"\n");
+  const SpectralTable tokenized = read(
+      "1 \"red\"0.25 +.5 n/a\r\n"
+      "\"2\"green\t1e-1\t2.5E-1 50   # a comment\n"
+      "\n"
+      "3 \"\"\"\" 4.9e-324 -0 \"END_DATA\"\n");
+  EXPECT_EQ(in_place.distributions.wavelengths_nm(), (std::vector<double>{400, 410}));
+  EXPECT_EQ(in_place.distributions.labels(), (std::vector<std::string>{"red", "green", "3"}));
+  EXPECT_EQ(tokenized.distributions.labels(), (std::vector<std::string>{"red", "green", "\""}));
+  EXPECT_EQ(in_place.distributions.values(), tokenized.distributions.values());
+  EXPECT_EQ(in_place.distributions.values()(0, 0), 0.5);  // SPEC_400, the fourth field
+  EXPECT_EQ(in_place.distributions.values()(1, 1), 0.1);
+  EXPECT_EQ(in_place.distributions.values()(1, 2), std::numeric_limits<double>::denorm_min());
+  EXPECT_TRUE(std::signbit(in_place.distributions.values()(0, 2)));
+}
+
+// A value that is not a number is reported after the table's structure is read (a wrong count
+// of values later in the table comes first), and in a set by wavelength, not by column.
+TEST(CgatsReader, BadValuesAreReportedByWavelengthAfterTheStructure) {
+  const std::string head = "CTI3\nBEGIN_DATA_FORMAT\nSAMPLE_ID SPEC_410 SPEC_400\nEND_DATA_FORMAT\nBEGIN_DATA\n";
+  EXPECT_EQ(parse_error(head + "1 0.1 0.2\n2 abc x7\n3 y z\nEND_DATA\n").message(),
+            "set 2, field 'SPEC_400': expected a number, found 'x7'");
+  EXPECT_EQ(parse_error(head + "1 0.1 0.2\n2 abc x7\n3 y z\nEND_DATA\n").line(), 7u);
+  const ParseError structure = parse_error(head + "1 nan 0.2\n2 0.1 0.2\n3 0.1\nEND_DATA\n");
+  EXPECT_EQ(structure.line(), 8u);
+  EXPECT_EQ(structure.message().rfind("set 3 has 2 values; expected 3", 0), 0u) << structure.what();
+  EXPECT_EQ(parse_error("CTI3\nNUMBER_OF_SETS 3\n" + head.substr(5) + "1 nan 0.2\nEND_DATA\n").line(), 2u);
 }
 
 TEST(CgatsReader, ErrorsNameFileLineAndExpectation) {

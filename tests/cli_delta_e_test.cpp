@@ -122,8 +122,16 @@ TEST(CliDeltaE, MethodsMatchingAndErrors) {
   ASSERT_EQ(by_order.status, 0) << by_order.err;
   EXPECT_NE(by_order.out.find("\nz,0,"), std::string::npos) << by_order.out;
   EXPECT_EQ(run_cli({"delta-e", dir.file("a.csv"), dir.file("c.csv")}).status, 0);  // unnamed: by order
-  for (const char* method : {"cie1976", "cie1994", "cmc", "CIE2000"})
+  for (const char* method : {"cie1976", "cie1994", "cmc", "CIE2000", "CIE 2000"})
     EXPECT_EQ(run_cli({"delta-e", "--method", method, "colorchecker", "colorchecker-ohta"}).status, 0) << method;
+  // Names as the library's parser reads them (colour_difference.hpp); the canonical one printed.
+  const auto spelt = run_cli({"delta-e", "--format", "json", "--method", "CIE 1994", "colorchecker", "colorchecker-ohta"});
+  ASSERT_EQ(spelt.status, 0) << spelt.err;
+  EXPECT_EQ(nlohmann::json::parse(spelt.out)["settings"]["method"], "cie1994");
+  const auto unknown = run_cli({"delta-e", "--method", "cie2100", "colorchecker", "colorchecker"});
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_NE(unknown.err.find("unknown colour difference method 'cie2100' (did you mean 'cie2000'?)"), std::string::npos)
+      << unknown.err;
   const auto cmc = run_cli({"delta-e", "--method", "cmc", "--cmc", "1:x", "colorchecker", "colorchecker"});
   EXPECT_EQ(cmc.status, 1);
   EXPECT_NE(cmc.err.find("--cmc: expected l:c"), std::string::npos) << cmc.err;

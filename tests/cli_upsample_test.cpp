@@ -99,6 +99,12 @@ TEST(CliUpsample, ErrorsExitWithStatus) {
   const std::string good = dir.file("good.csv");
   write_file(good, "a,0.1,0.2,0.3\n");
   EXPECT_EQ(run_cli({"upsample", good, "--rgb", "0.1,0.2,0.3"}).status, 2);
+  // --write-jakob-table SPACE OUT (tests/jakob2019_table_file_test.cpp runs it): a space it
+  // knows, both arguments, and nothing to upsample beside it.
+  EXPECT_EQ(run_cli({"upsample", "--write-jakob-table", "adobe-rgb", dir.file("t.csv")}).status, 2);
+  EXPECT_EQ(run_cli({"upsample", "--write-jakob-table", "srgb"}).status, 2);
+  EXPECT_EQ(run_cli({"upsample", "--write-jakob-table", "srgb", dir.file("t.csv"), "--rgb", "0.1,0.2,0.3"}).status, 2);
+  EXPECT_EQ(run_cli({"upsample", "--write-jakob-table", "srgb", dir.file("missing/t.csv")}).status, 1);
   // Input errors: 1, with file and line.
   const std::string bad = dir.file("bad.csv");
   write_file(bad, "name,r,g,b\na,0.1,0.2,0.3\nb,0.1,x,0.3\n");

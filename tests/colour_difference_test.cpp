@@ -129,6 +129,42 @@ TEST(DeltaE, ZeroForIdenticalColoursAndSymmetric) {
   }
 }
 
+// One parser for `specshade delta-e --method` and the Python module: any case, separators
+// ignored (colour-science's "CIE 2000"), the nearest name in the error.
+TEST(DeltaE, MethodNamesParseAndDispatchToTheFormulas) {
+  EXPECT_EQ(parse_delta_E_method("cie2000"), DeltaEMethod::CIE2000);
+  EXPECT_EQ(parse_delta_E_method("CIE 2000"), DeltaEMethod::CIE2000);
+  EXPECT_EQ(parse_delta_E_method("CIEDE2000"), DeltaEMethod::CIE2000);
+  EXPECT_EQ(parse_delta_E_method("cie-1976"), DeltaEMethod::CIE1976);
+  EXPECT_EQ(parse_delta_E_method("Cie_1994"), DeltaEMethod::CIE1994);
+  EXPECT_EQ(parse_delta_E_method("CMC"), DeltaEMethod::CMC);
+  for (DeltaEMethod m : {DeltaEMethod::CIE1976, DeltaEMethod::CIE1994, DeltaEMethod::CIE2000, DeltaEMethod::CMC})
+    EXPECT_EQ(parse_delta_E_method(to_string(m)), m);
+  EXPECT_EQ(to_string(DeltaEMethod::CIE2000), "cie2000");
+  try {
+    parse_delta_E_method("CIE 2100");
+    ADD_FAILURE() << "no exception";
+  } catch (const InvalidArgument& e) {
+    EXPECT_STREQ(e.what(), "unknown colour difference method 'CIE 2100' (did you mean 'cie2000'?) (expected cie1976, "
+                           "cie1994, cie2000 or cmc)");
+  }
+  EXPECT_THROW(parse_delta_E_method(""), InvalidArgument);
+  EXPECT_THROW(parse_delta_E_method("din99"), InvalidArgument);
+
+  const Eigen::Vector3d a(50.0, 20.0, 10.0), b(55.0, 15.0, 14.0);
+  DeltaEParameters p;
+  p.application = CIE1994Application::Textiles;
+  p.l = 1.0;
+  p.k_L = 2.0;
+  EXPECT_EQ(delta_E(DeltaEMethod::CIE1976, a, b, p), delta_E_CIE1976(a, b));
+  EXPECT_EQ(delta_E(DeltaEMethod::CIE1994, a, b, p), delta_E_CIE1994(a, b, CIE1994Application::Textiles));
+  EXPECT_EQ(delta_E(DeltaEMethod::CIE2000, a, b, p), delta_E_CIE2000(a, b, 2.0));
+  EXPECT_EQ(delta_E(DeltaEMethod::CMC, a, b, p), delta_E_CMC(a, b, 1.0, 1.0));
+  EXPECT_EQ(delta_E(DeltaEMethod::CMC, a, b), delta_E_CMC(a, b));  // defaults: l:c = 2:1
+  EXPECT_EQ(delta_E_terms(DeltaEMethod::CIE2000, a, b, p).delta_E, delta_E_CIE2000(a, b, 2.0));
+  EXPECT_EQ(delta_E_terms(DeltaEMethod::CMC, a, b, p).delta_L, delta_E_CMC_terms(a, b, 1.0, 1.0).delta_L);
+}
+
 TEST(DeltaE, RejectsNonFiniteInput) {
   const Eigen::Vector3d ok(50, 1, 1), bad(50, NAN, 1);
   EXPECT_THROW(delta_E_CIE1976(ok, bad), InvalidArgument);

@@ -231,5 +231,78 @@ TEST(DelimitedText, DetectsTheSeparator) {
   EXPECT_EQ(detect_separator(""), ',');
 }
 
+// One rule for the decimal mark of a number, on both paths of the reader: ',' in a field that
+// holds one where the separator is ';' or tab, '.' everywhere else.
+TEST(DelimitedText, OneDecimalMarkRuleForFieldsAndRowsReadInPlace) {
+  const DelimitedTextReader semicolons("", ';'), tabs("", '\t'), commas("", ','),
+      blanks("", DelimitedTextReader::kBlankSeparated);
+  EXPECT_EQ(semicolons.decimal_mark("0,5"), ',');
+  EXPECT_EQ(tabs.decimal_mark("0,5"), ',');
+  EXPECT_EQ(semicolons.decimal_mark("0.5"), '.');
+  EXPECT_EQ(commas.decimal_mark("0,5"), '.');
+  EXPECT_EQ(blanks.decimal_mark("0,5"), '.');
+  EXPECT_EQ(semicolons.number("0,25").value, 0.25);
+  EXPECT_EQ(semicolons.number("1e3").value, 1000.0);
+  EXPECT_EQ(semicolons.number("1,5e999").problem, NumberProblem::OutOfRange);
+  EXPECT_EQ(semicolons.number(".5e999").problem, NumberProblem::OutOfRange);
+  EXPECT_EQ(semicolons.number("1,5.2").problem, NumberProblem::NotANumber);
+  EXPECT_EQ(blanks.number("0,5").problem, NumberProblem::NotANumber);
+
+  // Rows read in place: marks mixed from field to field, each number in its own.
+  DelimitedTextReader reader("0,5;1.5;2;,25\n1.5;0,5;3,;4\n1,5.2;1\n", ';');
+  const std::vector<FieldKind> four(4, FieldKind::Number), two(2, FieldKind::Number);
+  std::vector<double> values;
+  ASSERT_TRUE(reader.next_number_record(four, values));
+  ASSERT_TRUE(reader.next_number_record(four, values));
+  EXPECT_EQ(values, (std::vector<double>{0.5, 1.5, 2, 0.25, 1.5, 0.5, 3, 4}));
+  const auto mark = reader.mark();
+  EXPECT_FALSE(reader.next_number_record(two, values));  // "1,5.2" is a number in neither mark
+  EXPECT_EQ(values.size(), 8u);
+  EXPECT_EQ(reader.mark().position, mark.position);
+}
+
+// Blank-separated text (CGATS data): fields between runs of blanks, quoted strings on one
+// line, '#' comments; what the fast path refuses is left unread for the caller.
+TEST(DelimitedText, BlankSeparatedRowsReadInPlace) {
+  const std::string text =
+      "s1 0.25\t 0.5\n"
+      "  \"A 2\" +.75 1e-3   # a comment\r\n"
+      "\"\" 1 2\v\n"
+      "\"A\"0.5 1\n"    // no blank after the quote
+      "s5 0.5#x 1\n"      // '#' inside a field
+      "\"a\"\"b\" 1 2\n"  // a doubled quote
+      "s7 0,5 1\n"        // a comma is no decimal mark here
+      "s8 1\n"            // too few fields
+      "# only a comment\n"
+      "\n"
+      "s9 3 4";
+  DelimitedTextReader reader(text, DelimitedTextReader::kBlankSeparated);
+  const std::vector<FieldKind> kinds{FieldKind::Text, FieldKind::Number, FieldKind::Number};
+  std::vector<double> values;
+  std::vector<std::string_view> texts;
+  ASSERT_TRUE(reader.next_number_record(kinds, values, &texts));
+  EXPECT_EQ(texts, (std::vector<std::string_view>{"s1"}));
+  EXPECT_EQ(reader.record_line(), 1u);
+  ASSERT_TRUE(reader.next_number_record(kinds, values, &texts));
+  EXPECT_EQ(texts, (std::vector<std::string_view>{"\"A 2\""}));  // with its quotes
+  EXPECT_EQ(reader.record_line(), 2u);
+  ASSERT_TRUE(reader.next_number_record(kinds, values, &texts));
+  EXPECT_EQ(texts, (std::vector<std::string_view>{"\"\""}));
+  EXPECT_EQ(values, (std::vector<double>{0.25, 0.5, 0.75, 1e-3, 1, 2}));
+  std::string_view line;
+  for (const std::size_t refused : {4u, 5u, 6u, 7u, 8u, 9u, 10u}) {
+    EXPECT_FALSE(reader.next_number_record(kinds, values, &texts)) << refused;
+    EXPECT_TRUE(texts.empty());
+    ASSERT_TRUE(reader.next_line(line));
+    EXPECT_EQ(reader.record_line(), refused);
+  }
+  EXPECT_EQ(line, "");
+  EXPECT_EQ(values.size(), 6u);
+  ASSERT_TRUE(reader.next_number_record(kinds, values, &texts));  // the last line, without a line break
+  EXPECT_EQ(reader.record_line(), 11u);
+  EXPECT_TRUE(reader.at_end());
+  EXPECT_FALSE(reader.next_line(line));
+}
+
 }  // namespace
 }  // namespace specshade

@@ -2,6 +2,7 @@
 // to the numbers its source publishes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -29,8 +30,22 @@ TEST(Datasets, EmbeddedEqualsFilesInData) {
     const std::string relative = std::filesystem::relative(entry.path(), data).generic_string();
     EXPECT_EQ(dataset_text(relative), read_file(entry.path())) << relative;
   }
-  EXPECT_EQ(dataset_paths().size(), on_disk);
+  EXPECT_EQ(data_file_paths().size(), on_disk);
   EXPECT_GT(on_disk, 40u);
+}
+
+// The datasets are the embedded files but the Jakob & Hanika coefficient tables, which the
+// upsampling reads (spectral/upsampling/jakob2019_table_file.hpp).
+TEST(Datasets, CoefficientTablesAreNotSpectralDatasets) {
+  const std::vector<std::string> datasets = dataset_paths();
+  std::size_t tables = 0;
+  for (const std::string& path : data_file_paths()) {
+    const bool table = dataset_text(path).find("\n# kind: jakob2019-coefficients\n") != std::string_view::npos;
+    tables += table ? 1 : 0;
+    EXPECT_EQ(std::find(datasets.begin(), datasets.end(), path) == datasets.end(), table) << path;
+  }
+  EXPECT_GE(tables, 1u);  // the sRGB table at least
+  EXPECT_EQ(datasets.size() + tables, data_file_paths().size());
 }
 
 TEST(Datasets, EveryDatasetParsesAndCitesItsSource) {

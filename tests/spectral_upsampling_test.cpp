@@ -104,7 +104,7 @@ TEST(SpectralUpsampling, Jakob2019RoundTripsTheSrgbCube) {
     max_R = std::max(max_R, R.maxCoeff());
   }
   const double max_refined = *std::max_element(refined.begin(), refined.end());
-  std::printf("jakob2019 srgb res %d (table generated in %.2f s; worst unbounded node fit dE76 %.3g): 33^3 grid dE00 "
+  std::printf("jakob2019 srgb res %d (table ready in %.2f s; worst unbounded node fit dE76 %.3g): 33^3 grid dE00 "
               "interpolated max %.4g p99 %.4g; refined max %.3g p99 %.3g; refined without the infrared "
               "regulariser max %.3g p99 %.3g\n",
               table.options().resolution, generation_s, table.max_node_delta_E76(),

@@ -34,6 +34,10 @@ __all__ = [
     "dataset",
     "dataset_names",
     "render",
+    "compare",
+    "colour_rendering_index",
+    "colour_fidelity_index",
+    "xy_to_CCT",
     "SpectralImageReader",
     "read_spectral_image",
     "spectral_image_to_XYZ",
@@ -70,6 +74,9 @@ def spectra_to_XYZ(values, wavelengths, illuminant="D65", observer="cie1931-2", 
     -------
     numpy.ndarray, float64, shape (..., 3)
         XYZ with the perfect diffuser under the illuminant at Y = 100.
+
+    The weights of the last 32 settings (illuminant, observer, method, interval, range and
+    wavelengths) are kept, so a call on one spectrum costs about 2 µs after the first.
 
     Example
     -------
@@ -112,21 +119,42 @@ def XYZ_to_Lab(XYZ, white=None):
     return _specshade.XYZ_to_Lab(XYZ, white)
 
 
-def delta_E(Lab1, Lab2, method="cie2000"):
-    """Colour difference ΔE between L*a*b* colours.
+def delta_E(Lab1, Lab2, method="cie2000", textiles=False, l=2.0, c=1.0, k_L=1.0, k_C=1.0, k_H=1.0):
+    """Colour difference ΔE between CIE 1976 L*a*b* colours, as ``specshade delta-e``.
 
-    Lab1, Lab2: float32 or float64, shape (..., 3), broadcast against each other (one
-    reference against many colours). Lab1 is the reference (the standard) for the asymmetric
-    formulas. method: "cie1976", "cie1994" (graphic arts), "cie2000" (CIEDE2000, k_L = k_C =
-    k_H = 1) or "cmc" (l:c = 2:1); colour-science's spellings ("CIE 2000", "CMC") are accepted.
-    Returns float64 of the broadcast leading shape (ΔE units).
+    Parameters
+    ----------
+    Lab1, Lab2 : array_like, float32 or float64, shape (..., 3)
+        L*a*b* colours (L* in 0-100), broadcast against each other (one reference against
+        many colours). Lab1 is the reference (the standard) of the asymmetric formulas
+        (cie1994, cmc).
+    method : str
+        "cie1976" (ΔE*ab, Euclidean), "cie1994" (ΔE*94, CIE 116-1995), "cie2000" (CIEDE2000,
+        CIE 142-2001, as Sharma et al. 2005) or "cmc" (CMC l:c). Any case; spaces, hyphens
+        and underscores are ignored, so colour-science's "CIE 2000" and "CMC" work too.
+    textiles : bool
+        cie1994 only: CIE 116's textiles factors (k_L = 2, K1 = 0.048, K2 = 0.014) instead
+        of graphic arts (1, 0.045, 0.015). (colour-science's textiles=True for CIEDE2000 is
+        k_L=2 here.)
+    l, c : float
+        cmc only: l:c, 2:1 (acceptability, the default) or 1:1 (perceptibility); > 0.
+        ``specshade delta-e --cmc l:c``.
+    k_L, k_C, k_H : float
+        cie2000 only: the parametric factors, > 0 (``--kl``, ``--kc``, ``--kh``).
+
+    Returns
+    -------
+    numpy.ndarray, float64, of the broadcast leading shape
+        ΔE in the formula's units (a 0-d array for two single colours).
 
     Example
     -------
     >>> specshade.delta_E([50.0, 2.6772, -79.7751], [50.0, 0.0, -82.7485])   # Sharma pair 1
     array(2.0424...)
+    >>> specshade.delta_E([50.0, 2.6772, -79.7751], [50.0, 0.0, -82.7485], "cmc", l=1, c=1)
     """
-    return _specshade.delta_E(Lab1, Lab2, method)
+    return _specshade.delta_E(Lab1, Lab2, method, bool(textiles), float(l), float(c), float(k_L), float(k_C),
+                              float(k_H))
 
 
 def XYZ_to_RGB(XYZ, space="srgb", illuminant_white=None, adaptation="bradford"):
@@ -226,6 +254,141 @@ def render(scene, path="exact", width=None, height=None):
     if isinstance(scene, dict):
         return _specshade.render(_json.dumps(scene), True, path, width, height)
     return _specshade.render(_os.fspath(scene), False, path, width, height)
+
+
+def compare(scene, lights="white", width=None, height=None):
+    """The metrics of ``specshade compare``: what the paper's RGB shortcut costs on a scene.
+
+    The scene is rendered on the spectral path (the reference), on the RGB shortcut under the
+    light assumption, and on the RGB path with every light's own spectrum; CIEDE2000 between
+    them pixel by pixel, absolute (both renders' CIELAB relative to the display white E) and
+    adapted (each relative to the white of what it renders).
+
+    Parameters
+    ----------
+    scene : str, path-like or dict
+        A scene file (shading/SCENES.md; file names inside resolve against its folder) or a
+        dict in the same format (file names resolve against the working directory).
+    lights : str
+        The shortcut's light assumption: "white" (the paper's), "main" or "actual"
+        (``--lights``).
+    width, height : int, optional
+        Override the scene's frame size in pixels (the view keeps its width in scene units).
+
+    Returns
+    -------
+    dict
+        The JSON of ``specshade compare SCENE --report DIR --json FILE`` as Python objects,
+        equal to it number for number: "scene" (the file name as given, "<scene dict>" for a
+        dict), "rgb_lights", "comparisons" with "spectral_vs_rgb", "light_assumption" and
+        "spectral_products", each holding the absolute ΔE00 statistics over the covered pixels
+        ("dE00": {"mean", "median", "p95", "max"}, "pixels", "pixels_above_1",
+        "share_above_1"), "reference_white_XYZ", "test_white_XYZ", "per_object",
+        "reference", "test" and the same under "adapted"; and "approximations" (each
+        {"name", "description"}: which λ-dependent factor the shortcut gets wrong).
+
+    Example
+    -------
+    >>> m = specshade.compare("data/scenes/paper_metals_under_D65_and_A.json", width=128, height=80)
+    >>> m["comparisons"]["spectral_vs_rgb"]["dE00"]["mean"]           # ΔE00, absolute
+    """
+    if isinstance(scene, dict):
+        text = _specshade.compare(_json.dumps(scene), True, lights, width, height)
+    else:
+        text = _specshade.compare(_os.fspath(scene), False, lights, width, height)
+    return _json.loads(text)
+
+
+def colour_rendering_index(wavelengths, values=None, interval=5):
+    """CIE 13.3-1995 colour rendering index of a light source, as ``specshade light``.
+
+    Parameters
+    ----------
+    wavelengths : array_like (n,) or str
+        The SPD's wavelengths in nm (positive, increasing; any numeric dtype), or an illuminant
+        name of :func:`illuminant` ("F2", "LED-B3", ...) with values omitted: the name is read
+        as ``specshade light NAME`` reads it (with its table's own interpolation, linear for
+        the CIE F series), arrays as ``specshade light FILE`` reads a column (Sprague on
+        uniform grids of >= 6 points, else a cubic spline). The SPD must span 380-780 nm and
+        be non-negative there; its scale does not matter.
+    values : array_like (n,), optional
+        Spectral power at the wavelengths.
+    interval : float
+        Summation interval in nm: 5 (CIE 13.3, the default) or 1.
+
+    Returns
+    -------
+    dict
+        "Ra" (mean of R1-R8), "R" (float64 (14,): R1-R14), "delta_E" ((14,): the CIE 1964
+        U*V*W* differences of TCS01-TCS14), "CCT" (K) and "Duv" (CIE 1960 uv distance from
+        the Planckian locus, positive above it as in ANSI C78.377) of the source (CIE 1931
+        2°), "reference" ("Planckian 4224.5 K" below 5000 K, else "CIE daylight ..."), "DC"
+        (uv distance to the reference) and "DC_within_tolerance" (DC < 5.4e-3, CIE 13.3's
+        condition for Ra to be meaningful; not enforced), "interval_nm", "method" (standard,
+        grid, interpolation) and "name". colour-science's ``colour_rendering_index(sd)``
+        returns the "Ra" alone.
+
+    Example
+    -------
+    >>> specshade.colour_rendering_index("F2")["Ra"]                 # CIE 015:2018 Table 10.1: 64
+    64.157...
+    >>> w, S = specshade.illuminant("LED-B3")
+    >>> cri = specshade.colour_rendering_index(w, S)
+    >>> cri["R"][8]                                                  # R9, saturated red
+    """
+    return _specshade.colour_rendering_index(wavelengths, values, float(interval))
+
+
+def colour_fidelity_index(wavelengths, values=None, interval=1):
+    """CIE 224:2017 colour fidelity index R_f (= ANSI/IES TM-30-20 R_f) and TM-30's gamut index R_g.
+
+    Parameters
+    ----------
+    wavelengths, values : as for :func:`colour_rendering_index`
+        An SPD spanning 380-780 nm, or an illuminant name with values omitted.
+    interval : float
+        Summation interval in nm: 1 (CIE 224, the default; the SPD interpolated to 1 nm) or 5.
+
+    Returns
+    -------
+    dict
+        "R_f", "R_g", "R_f_i" (float64 (99,): the special indices of CES01-CES99),
+        "delta_E_i" ((99,): their CAM02-UCS ΔE'), "hue_bins" (TM-30's 16 bins of 22.5° of
+        reference hue: "sample_count" (int (16,)), "ab_test" and "ab_reference" ((16, 2): the
+        bins' mean CAM02-UCS a', b'), "R_f" (local fidelity R_f,hj), "R_cs_percent" (local
+        chroma shift R_cs,hj, %) and "R_hs" (local hue shift R_hs,hj), each (16,)), "CCT" (K)
+        and "Duv" (CIE 1931 2°), "reference" and "reference_daylight_fraction" (0 Planckian
+        below 4000 K, 1 CIE daylight above 5000 K, the CIE 224 mixture between),
+        "interval_nm", "method" and "name".
+
+    Example
+    -------
+    >>> cfi = specshade.colour_fidelity_index("F2")
+    >>> round(cfi["R_f"]), round(cfi["R_g"])                         # TM-30-18 spreadsheet: 70, 86
+    (70, 86)
+    """
+    return _specshade.colour_fidelity_index(wavelengths, values, float(interval))
+
+
+def xy_to_CCT(xy, observer="cie1931-2"):
+    """Correlated colour temperature and Duv of CIE 1931 chromaticities.
+
+    The temperature of the blackbody nearest in the CIE 1960 UCS (u, v) diagram (CIE 015:2018
+    §9.5), found by direct minimisation against a Planckian locus integrated from the
+    observer's colour-matching functions (c2 = 1.4388e-2 m·K), within 1000-100000 K (clamped
+    to the ends outside); what ``specshade light`` reports as CCT_K and Duv.
+
+    xy: float32 or float64, shape (..., 2). observer: "cie1931-2" or "cie1964-10".
+    Returns float64 (..., 2): CCT in K and Duv (signed uv distance, positive above the locus
+    as in ANSI C78.377). colour-science's ``xy_to_CCT`` returns the CCT alone (its
+    ``uv_to_CCT(..., method="Ohno 2013")`` both).
+
+    Example
+    -------
+    >>> specshade.xy_to_CCT([0.31271, 0.32902])                      # D65: 6504 K, +0.0032
+    array([6.50...e+03, 3.2...e-03])
+    """
+    return _specshade.xy_to_CCT(xy, observer)
 
 
 SpectralImageReader = _specshade.SpectralImageReader

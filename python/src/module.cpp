@@ -8,26 +8,36 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
+#include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "python/src/bindings.hpp"
+#include "analysis/comparison.hpp"
+#include "analysis/comparison_json.hpp"
 #include "shading/render/render_paths.hpp"
 #include "shading/render/renderer.hpp"
+#include "shading/render/rgb_lights.hpp"
 #include "shading/scene/scene_json.hpp"
 #include "spectral/colour/chromatic_adaptation.hpp"
+#include "spectral/colour/cct.hpp"
 #include "spectral/colour/colour_difference.hpp"
 #include "spectral/colour/colour_space.hpp"
 #include "spectral/colour/colour_models.hpp"
 #include "spectral/datasets.hpp"
 #include "spectral/errors.hpp"
 #include "spectral/illuminants.hpp"
+#include "spectral/quality/colour_fidelity_index.hpp"
+#include "spectral/quality/colour_rendering_index.hpp"
 #include "spectral/sample_sets.hpp"
 #include "spectral/tristimulus.hpp"
+#include "spectral/tristimulus_cache.hpp"
 #include "spectral/upsampling/upsampling.hpp"
 #include "spectral/upsampling/upsampling_space.hpp"
 
@@ -35,10 +45,6 @@ namespace py = pybind11;
 using namespace specshade;
 
 namespace {
-
-// Spectra per block of the tristimulus loop: float32 input is widened to double one block at a
-// time (8192 x 81 bands = 5 MB), never the whole array.
-constexpr py::ssize_t kBlockSpectra = 8192;
 
 // A float32 or float64 array with `components` values on its last axis (0: any number), as it
 // is if C-contiguous, else a C-contiguous copy. Other dtypes (integers, float16, big-endian)
@@ -119,6 +125,7 @@ std::vector<double> real_vector(py::handle object, const std::string& what) {
 // Wavelengths in nm: finite and > 0 here; strictly increasing is the library's check.
 std::vector<double> wavelengths_nm(py::handle object) {
   std::vector<double> w = real_vector(object, "wavelengths");
+  if (w.empty()) throw InvalidArgument("wavelengths: expected at least one wavelength, got none");
   for (double v : w)
     if (!std::isfinite(v) || v <= 0.0)
       throw InvalidArgument("wavelengths: expected positive finite values in nm, got " + py::str(py::float_(v)).cast<std::string>());
@@ -134,76 +141,60 @@ SpectralDistribution light_of(py::handle illuminant) {
   return SpectralDistribution(wavelengths_nm(pair[0]), real_vector(pair[1], "illuminant values"), "illuminant");
 }
 
-// The tristimulus weights of `weights` moved onto the samples' own wavelengths: the library
-// folds the resampling into the weights (msds_to_XYZ: W · M), so converting the identity
-// (one unit spectrum per band) returns W · M itself, column by column and exactly (a product
-// with 1 and zeros adds no rounding). Every block then needs one matrix product only, and the
-// result is the one msds_to_XYZ gives for the same spectra (what `specshade colour` computes).
-TristimulusWeights weights_on(const std::vector<double>& wavelengths, const TristimulusWeights& weights) {
-  if (wavelengths == weights.wavelengths_nm) return weights;
-  const auto bands = static_cast<Eigen::Index>(wavelengths.size());
-  std::vector<std::string> labels(wavelengths.size());
-  const MultiSpectralDistributions unit(wavelengths, Eigen::MatrixXd::Identity(bands, bands), std::move(labels), "samples");
-  TristimulusWeights folded = weights;
-  folded.name = weights.name + " on the samples' wavelengths";
-  folded.matrix = msds_to_XYZ(unit, weights);
-  folded.wavelengths_nm = wavelengths;
-  return folded;
+// The weights of one call, from the process's cache (spectral/tristimulus_cache.hpp): built
+// once per illuminant, observer, method, shape and samples' wavelengths, and moved onto those
+// wavelengths as msds_to_XYZ does, so that the result is `specshade colour`'s to the last bit
+// and a call on one spectrum costs microseconds instead of the ~0.1 ms of building them.
+std::shared_ptr<const TristimulusWeights> cached_weights(std::vector<double> wavelengths, py::handle illuminant,
+                                                         const std::string& observer, const std::string& method,
+                                                         std::optional<double> interval_nm,
+                                                         std::optional<std::pair<double, double>> range_nm) {
+  TristimulusWeightsKey key;
+  // The defaults of `specshade colour` (cli/colour_options.hpp): 360-780 nm at 5 nm.
+  const auto [start, end] = range_nm.value_or(std::pair{360.0, 780.0});
+  key.shape = SpectralShape{start, end, interval_nm.value_or(5.0)};
+  key.shape.validate();
+  key.observer = parse_observer(observer);
+  key.method = parse_tristimulus_method(method);
+  if (py::isinstance<py::str>(illuminant)) {
+    key.illuminant_name = illuminant.cast<std::string>();
+    // An empty name would mean emissive to the cache; here it is a mistake.
+    if (key.illuminant_name.empty()) throw InvalidArgument("illuminant: expected a name such as 'D65', got ''");
+  } else {
+    key.illuminant_spd = light_of(illuminant);
+  }
+  key.sample_wavelengths_nm = std::move(wavelengths);
+  py::gil_scoped_release release;  // a miss builds the weights (up to milliseconds)
+  return tristimulus_weights_cache().get(key);
 }
 
 py::array_t<double> spectra_to_XYZ(py::handle values, py::handle wavelengths, py::handle illuminant,
                                    const std::string& observer, const std::string& method,
                                    std::optional<double> interval_nm, std::optional<std::pair<double, double>> range_nm) {
-  const std::vector<double> w = wavelengths_nm(wavelengths);
+  std::vector<double> w = wavelengths_nm(wavelengths);
   const FloatArray a = float_array(values, "values", static_cast<py::ssize_t>(w.size()));
-  // The defaults of `specshade colour` (cli/colour_options.hpp): 360-780 nm at 5 nm.
-  const auto [start, end] = range_nm.value_or(std::pair{360.0, 780.0});
-  const SpectralShape shape{start, end, interval_nm.value_or(5.0)};
-  shape.validate();
-  const SpectralDistribution light = light_of(illuminant);
-  const TristimulusWeights weights =
-      weights_on(w, tristimulus_weights(parse_observer(observer), &light, parse_tristimulus_method(method), shape));
-
+  const std::shared_ptr<const TristimulusWeights> weights =
+      cached_weights(std::move(w), illuminant, observer, method, interval_nm, range_nm);
   py::array_t<double> out = result_array(a.leading, 3);
-  const auto bands = static_cast<Eigen::Index>(w.size());
-  double* o = out.mutable_data();
-  const auto run = [&](const auto* data) {
-    py::gil_scoped_release release;
-    Eigen::MatrixXd widened;  // float32 blocks as double
-    for (py::ssize_t first = 0; first < a.count; first += kBlockSpectra) {
-      const auto n = static_cast<Eigen::Index>(std::min(kBlockSpectra, a.count - first));
-      // C order (..., bands) is column-major bands x spectra: one column per spectrum.
-      Eigen::Map<Eigen::Matrix3Xd> block_out(o + first * 3, 3, n);
-      if constexpr (std::is_same_v<std::remove_cv_t<std::remove_pointer_t<decltype(data)>>, float>) {
-        widened = Eigen::Map<const Eigen::MatrixXf>(data + first * bands, bands, n).template cast<double>();
-        block_out = XYZ_from_sampled(widened, weights);
-      } else {
-        block_out = XYZ_from_sampled(Eigen::Map<const Eigen::MatrixXd>(data + first * bands, bands, n), weights);
-      }
-    }
-  };
-  if (a.single) run(static_cast<const float*>(a.array.data()));
-  else run(static_cast<const double*>(a.array.data()));
+  const auto size = static_cast<std::size_t>(a.count * a.components);
+  const std::span<double> XYZ(out.mutable_data(), static_cast<std::size_t>(a.count) * 3);
+  py::gil_scoped_release release;
+  if (a.single) XYZ_from_packed(std::span(static_cast<const float*>(a.array.data()), size), *weights, XYZ);
+  else XYZ_from_packed(std::span(static_cast<const double*>(a.array.data()), size), *weights, XYZ);
   return out;
 }
 
-// "cie2000", "CIE 2000", "CIE-2000", "cmc", "CMC" ... -> "cie2000", "cmc".
-std::string method_key(const std::string& name) {
-  std::string key;
-  for (unsigned char c : name)
-    if (c != ' ' && c != '-' && c != '_') key.push_back(static_cast<char>(std::tolower(c)));
-  return key;
-}
-
-py::array_t<double> delta_E(py::handle Lab_1, py::handle Lab_2, const std::string& method) {
-  using Fn = double (*)(const Eigen::Vector3d&, const Eigen::Vector3d&);
-  const std::string key = method_key(method);
-  Fn f = nullptr;
-  if (key == "cie1976") f = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return delta_E_CIE1976(a, b); };
-  else if (key == "cie1994") f = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return delta_E_CIE1994(a, b); };
-  else if (key == "cie2000") f = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return delta_E_CIE2000(a, b); };
-  else if (key == "cmc") f = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return delta_E_CMC(a, b); };
-  else throw InvalidArgument("delta_E: unknown method '" + method + "'; expected cie1976, cie1994, cie2000 or cmc");
+// ΔE of every pair of colours of two broadcast arrays of L*a*b*.
+py::array_t<double> delta_E_arrays(py::handle Lab_1, py::handle Lab_2, const std::string& method, bool textiles, double l,
+                                   double c, double k_L, double k_C, double k_H) {
+  const DeltaEMethod m = parse_delta_E_method(method);
+  DeltaEParameters parameters;
+  parameters.application = textiles ? CIE1994Application::Textiles : CIE1994Application::GraphicArts;
+  parameters.l = l;
+  parameters.c = c;
+  parameters.k_L = k_L;
+  parameters.k_C = k_C;
+  parameters.k_H = k_H;
   // numpy broadcasting of the two (a single reference colour against many); the broadcast
   // views have zero strides, so float_array copies them to C order.
   const py::tuple both = py::module_::import("numpy").attr("broadcast_arrays")(py::array::ensure(Lab_1), py::array::ensure(Lab_2));
@@ -216,7 +207,7 @@ py::array_t<double> delta_E(py::handle Lab_1, py::handle Lab_2, const std::strin
   };
   {
     py::gil_scoped_release release;
-    for (py::ssize_t i = 0; i < a.count; ++i) o[i] = f(at(a, i), at(b, i));
+    for (py::ssize_t i = 0; i < a.count; ++i) o[i] = delta_E(m, at(a, i), at(b, i), parameters);
   }
   return out;
 }
@@ -291,6 +282,104 @@ py::tuple rgb_to_spectra_arrays(py::handle rgb, const std::string& space, const 
   return py::make_tuple(to_numpy(grid.wavelengths_nm), out);
 }
 
+// A light source for the quality metrics: an illuminant name (values None), as `specshade
+// light NAME` reads it (its table's own interpolation), or (wavelengths, values) as `specshade
+// light FILE` reads a column (Interpolation::Auto, constant extrapolation).
+SpectralDistribution light_source(py::handle wavelengths, py::handle values) {
+  if (values.is_none()) {
+    if (!py::isinstance<py::str>(wavelengths))
+      throw InvalidArgument("light source: expected wavelengths and values, or an illuminant name such as 'F2'");
+    return specshade::illuminant(wavelengths.cast<std::string>());
+  }
+  return SpectralDistribution(wavelengths_nm(wavelengths), real_vector(values, "values"), "values");
+}
+
+template <std::size_t N>
+py::array_t<double> to_numpy(const std::array<double, N>& v) {
+  return py::array_t<double>(static_cast<py::ssize_t>(N), v.data());
+}
+
+py::dict colour_rendering_index_dict(py::handle wavelengths, py::handle values, double interval_nm) {
+  const SpectralDistribution sd = light_source(wavelengths, values);
+  const ColourRenderingIndex cri = [&] {
+    py::gil_scoped_release release;
+    return colour_rendering_index(sd, {.interval_nm = interval_nm});
+  }();
+  py::dict d;
+  d["Ra"] = cri.Ra;
+  d["R"] = to_numpy(cri.R);
+  d["delta_E"] = to_numpy(cri.delta_E);
+  d["CCT"] = cri.CCT_K;
+  d["Duv"] = cri.Duv;
+  d["reference"] = cri.reference;
+  d["DC"] = cri.DC;
+  d["DC_within_tolerance"] = cri.DC_within_tolerance;
+  d["interval_nm"] = cri.interval_nm;
+  d["method"] = cri.method;
+  d["name"] = cri.name;
+  return d;
+}
+
+py::dict colour_fidelity_index_dict(py::handle wavelengths, py::handle values, double interval_nm) {
+  const SpectralDistribution sd = light_source(wavelengths, values);
+  const ColourFidelityIndex cfi = [&] {
+    py::gil_scoped_release release;
+    return colour_fidelity_index(sd, {.interval_nm = interval_nm});
+  }();
+  constexpr py::ssize_t kBins = 16;
+  py::array_t<int> count(kBins);
+  py::array_t<double> ab_test({kBins, py::ssize_t{2}}), ab_reference({kBins, py::ssize_t{2}}), R_f(kBins), R_cs(kBins),
+      R_hs(kBins);
+  for (py::ssize_t j = 0; j < kBins; ++j) {
+    const TM30HueBin& bin = cfi.hue_bins[static_cast<std::size_t>(j)];
+    count.mutable_at(j) = bin.sample_count;
+    ab_test.mutable_at(j, 0) = bin.ab_test.x();
+    ab_test.mutable_at(j, 1) = bin.ab_test.y();
+    ab_reference.mutable_at(j, 0) = bin.ab_reference.x();
+    ab_reference.mutable_at(j, 1) = bin.ab_reference.y();
+    R_f.mutable_at(j) = bin.R_f;
+    R_cs.mutable_at(j) = bin.R_cs_percent;
+    R_hs.mutable_at(j) = bin.R_hs;
+  }
+  py::dict bins;
+  bins["sample_count"] = count;
+  bins["ab_test"] = ab_test;
+  bins["ab_reference"] = ab_reference;
+  bins["R_f"] = R_f;
+  bins["R_cs_percent"] = R_cs;
+  bins["R_hs"] = R_hs;
+  py::dict d;
+  d["R_f"] = cfi.R_f;
+  d["R_g"] = cfi.R_g;
+  d["R_f_i"] = to_numpy(cfi.R_f_i);
+  d["delta_E_i"] = to_numpy(cfi.delta_E_i);
+  d["hue_bins"] = bins;
+  d["CCT"] = cfi.CCT_K;
+  d["Duv"] = cfi.Duv;
+  d["reference"] = cfi.reference;
+  d["reference_daylight_fraction"] = cfi.reference_daylight_fraction;
+  d["interval_nm"] = cfi.interval_nm;
+  d["method"] = cfi.method;
+  d["name"] = cfi.name;
+  return d;
+}
+
+// `specshade compare`'s metrics of a scene (a JSON file, or JSON text from a dict) as the JSON
+// text of its --json file (analysis/comparison_json.hpp).
+std::string compare_scene_json(const std::string& scene_source, bool is_json_text, const std::string& lights,
+                               std::optional<int> width, std::optional<int> height) {
+  Scene scene = is_json_text ? read_scene_json(scene_source, "<scene dict>", "") : read_scene_file(scene_source);
+  if (width) scene.width = *width;
+  if (height) scene.height = *height;
+  if (scene.width < 1 || scene.height < 1)
+    throw InvalidArgument("compare: width and height must be at least 1 pixel, got " + std::to_string(scene.width) +
+                          " x " + std::to_string(scene.height));
+  const RGBLights assumption = parse_rgb_lights(lights);
+  py::gil_scoped_release release;
+  const SceneComparison c = compare_scene(scene, assumption);
+  return comparison_metrics_json(c, scene, is_json_text ? "<scene dict>" : scene_source);
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_specshade, m) {
@@ -325,7 +414,8 @@ PYBIND11_MODULE(_specshade, m) {
         return map_colours<3, 3>(XYZ, "XYZ", [w](const Eigen::Vector3d& v) { return XYZ_to_Lab(v, w); });
       },
       py::arg("XYZ"), py::arg("white"));
-  m.def("delta_E", &delta_E, py::arg("Lab1"), py::arg("Lab2"), py::arg("method"));
+  m.def("delta_E", &delta_E_arrays, py::arg("Lab1"), py::arg("Lab2"), py::arg("method"), py::arg("textiles"), py::arg("l"),
+        py::arg("c"), py::arg("k_L"), py::arg("k_C"), py::arg("k_H"));
   m.def(
       "XYZ_to_RGB",
       [](py::handle XYZ, const std::string& space, std::optional<py::handle> illuminant_white, const std::string& adaptation) {
@@ -350,6 +440,22 @@ PYBIND11_MODULE(_specshade, m) {
   m.def("render", &render_scene, py::arg("scene"), py::arg("is_json_text"), py::arg("path"), py::arg("width"),
         py::arg("height"));
   m.def("illuminant_names", &illuminant_names);
+  m.def("colour_rendering_index", &colour_rendering_index_dict, py::arg("wavelengths"), py::arg("values"),
+        py::arg("interval"));
+  m.def("colour_fidelity_index", &colour_fidelity_index_dict, py::arg("wavelengths"), py::arg("values"),
+        py::arg("interval"));
+  m.def(
+      "xy_to_CCT",
+      [](py::handle xy, const std::string& observer) {
+        const Observer o = parse_observer(observer);
+        return map_colours<2, 2>(xy, "xy", [o](const Eigen::Vector2d& v) {
+          const CorrelatedColourTemperature t = specshade::xy_to_CCT(v, o);
+          return Eigen::Vector2d(t.cct_kelvin, t.Duv);
+        });
+      },
+      py::arg("xy"), py::arg("observer"));
+  m.def("compare", &compare_scene_json, py::arg("scene"), py::arg("is_json_text"), py::arg("lights"), py::arg("width"),
+        py::arg("height"));
   specshade::python::bind_spectral_images(m);
   m.def("dataset", &dataset_arrays, py::arg("name"));
   m.def("dataset_names", [] {

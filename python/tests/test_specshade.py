@@ -125,7 +125,8 @@ def test_settings_change_the_result(colorchecker):
     (lambda w, v: specshade.spectra_to_XYZ(v, w, interval=7), "7 nm"),
     (lambda w, v: specshade.spectra_to_XYZ(np.float64(0.5), w), "at least one axis"),
     (lambda w, v: specshade.XYZ_to_Lab(v, None), "3 values on the last axis"),
-    (lambda w, v: specshade.delta_E([50, 0, 0], [50, 0, 0], method="cie2100"), "unknown method"),
+    (lambda w, v: specshade.delta_E([50, 0, 0], [50, 0, 0], method="cie2100"),
+     r"unknown colour difference method 'cie2100' \(did you mean 'cie2000'\?\)"),
     (lambda w, v: specshade.dataset("colourchecker"), "built-in sets"),
 ])
 def test_invalid_input_raises_ValueError(colorchecker, call, message):

@@ -1,11 +1,14 @@
 #include "spectral/colour/colour_difference.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "spectral/errors.hpp"
+#include "spectral/nearest_name.hpp"
 
 namespace specshade {
 
@@ -196,6 +199,60 @@ ColourDifferenceTerms delta_E_CIE2000_terms(const Eigen::Vector3d& Lab_1, const 
 double delta_E_CIE2000(const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2, double k_L, double k_C,
                        double k_H) {
   return delta_E_CIE2000_terms(Lab_1, Lab_2, k_L, k_C, k_H).delta_E;
+}
+
+namespace {
+
+struct DeltaEMethodName {
+  DeltaEMethod method;
+  std::string_view key;  // lower case, without separators
+};
+// The first entry of each method is its name.
+constexpr std::array kDeltaEMethodNames{DeltaEMethodName{DeltaEMethod::CIE1976, "cie1976"},
+                                        DeltaEMethodName{DeltaEMethod::CIE1994, "cie1994"},
+                                        DeltaEMethodName{DeltaEMethod::CIE2000, "cie2000"},
+                                        DeltaEMethodName{DeltaEMethod::CMC, "cmc"},
+                                        DeltaEMethodName{DeltaEMethod::CIE2000, "ciede2000"}};
+
+}  // namespace
+
+DeltaEMethod parse_delta_E_method(std::string_view name) {
+  std::string key;
+  for (const char c : name)
+    if (c != ' ' && c != '-' && c != '_') key.push_back(c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c);
+  for (const auto& entry : kDeltaEMethodNames)
+    if (entry.key == key) return entry.method;
+  const std::vector<std::string> names{"cie1976", "cie1994", "cie2000", "cmc"};
+  throw InvalidArgument("unknown colour difference method '" + std::string(name) + "'" + did_you_mean(key, names) +
+                        " (expected cie1976, cie1994, cie2000 or cmc)");
+}
+
+std::string to_string(DeltaEMethod method) {
+  for (const auto& entry : kDeltaEMethodNames)
+    if (entry.method == method) return std::string(entry.key);
+  throw InvalidArgument("no name for colour difference method " + std::to_string(static_cast<int>(method)));
+}
+
+double delta_E(DeltaEMethod method, const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2,
+               const DeltaEParameters& p) {
+  switch (method) {
+    case DeltaEMethod::CIE1976: return delta_E_CIE1976(Lab_1, Lab_2);
+    case DeltaEMethod::CIE1994: return delta_E_CIE1994(Lab_1, Lab_2, p.application);
+    case DeltaEMethod::CIE2000: return delta_E_CIE2000(Lab_1, Lab_2, p.k_L, p.k_C, p.k_H);
+    case DeltaEMethod::CMC: return delta_E_CMC(Lab_1, Lab_2, p.l, p.c);
+  }
+  throw InvalidArgument("no colour difference method " + std::to_string(static_cast<int>(method)));
+}
+
+ColourDifferenceTerms delta_E_terms(DeltaEMethod method, const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2,
+                                    const DeltaEParameters& p) {
+  switch (method) {
+    case DeltaEMethod::CIE1976: return delta_E_CIE1976_terms(Lab_1, Lab_2);
+    case DeltaEMethod::CIE1994: return delta_E_CIE1994_terms(Lab_1, Lab_2, p.application);
+    case DeltaEMethod::CIE2000: return delta_E_CIE2000_terms(Lab_1, Lab_2, p.k_L, p.k_C, p.k_H);
+    case DeltaEMethod::CMC: return delta_E_CMC_terms(Lab_1, Lab_2, p.l, p.c);
+  }
+  throw InvalidArgument("no colour difference method " + std::to_string(static_cast<int>(method)));
 }
 
 }  // namespace specshade

@@ -11,6 +11,8 @@
 // but for CIEDE2000's rotation term R_T dC dH.
 
 #include <Eigen/Core>
+#include <string>
+#include <string_view>
 
 namespace specshade {
 
@@ -52,5 +54,29 @@ ColourDifferenceTerms delta_E_CMC_terms(const Eigen::Vector3d& Lab_1, const Eige
                                         double c = 1.0);
 ColourDifferenceTerms delta_E_CIE2000_terms(const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2, double k_L = 1.0,
                                             double k_C = 1.0, double k_H = 1.0);
+
+// The formulas by name: `specshade delta-e --method` and the Python module's delta_E.
+enum class DeltaEMethod { CIE1976, CIE1994, CIE2000, CMC };
+
+// "cie1976", "cie1994", "cie2000" (also "ciede2000") or "cmc", in any case and with spaces,
+// hyphens and underscores ignored, so colour-science's "CIE 1976", "CIE 2000" and "CMC" read
+// too. Throws InvalidArgument "unknown colour difference method 'cie2100' (did you mean
+// 'cie2000'?) (expected cie1976, cie1994, cie2000 or cmc)".
+DeltaEMethod parse_delta_E_method(std::string_view name);
+std::string to_string(DeltaEMethod method);  // "cie1976", "cie1994", "cie2000", "cmc"
+
+// The parameters of the formulas that have them (each formula ignores the others'), with
+// the formulas' defaults.
+struct DeltaEParameters {
+  CIE1994Application application = CIE1994Application::GraphicArts;  // cie1994
+  double l = 2.0, c = 1.0;                                            // cmc l:c
+  double k_L = 1.0, k_C = 1.0, k_H = 1.0;                             // cie2000
+};
+
+// The formula of method with its parameters: the functions above, same results.
+double delta_E(DeltaEMethod method, const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2,
+               const DeltaEParameters& parameters = {});
+ColourDifferenceTerms delta_E_terms(DeltaEMethod method, const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2,
+                                    const DeltaEParameters& parameters = {});
 
 }  // namespace specshade

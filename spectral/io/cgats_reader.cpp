@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "spectral/errors.hpp"
+#include "spectral/io/delimited_text.hpp"
 #include "spectral/io/text_input.hpp"
 
 namespace specshade {
@@ -34,9 +35,18 @@ struct Field {
   std::size_t line = 0;
 };
 
-struct Row {
-  std::vector<Token> values;
+struct SpectralField {
+  std::size_t column = 0;
+  double wavelength_nm = 0;
+};
+
+// A value of a spectral field that is not a finite number.
+struct BadValue {
+  std::size_t set = 0;  // 0-based
   std::size_t line = 0;
+  std::size_t column = 0;
+  std::string text;
+  NumberProblem problem = NumberProblem::None;
 };
 
 // One table: identifier, keywords, data format and data (ISO 28178 clause 5).
@@ -50,14 +60,23 @@ struct Table {
   std::size_t number_of_fields_line = 0;
   std::optional<std::size_t> number_of_sets;
   std::size_t number_of_sets_line = 0;
-  std::vector<Row> rows;
   std::size_t data_begin_line = 0;
   std::size_t data_end_line = 0;
-};
 
-struct SpectralField {
-  std::size_t column = 0;
-  double wavelength_nm = 0;
+  // What the data format says of the data (from END_DATA_FORMAT on):
+  std::vector<SpectralField> spectral;     // the spectral fields by wavelength (stable sort)
+  std::vector<std::size_t> spectral_slot;  // of each of them, its place among the spectral fields in column order
+  std::vector<FieldKind> kinds;            // Number for the spectral fields, Text for the others
+  std::optional<std::size_t> label_column;  // SAMPLE_NAME, else SAMPLE_ID
+  std::size_t label_text = 0;              // the label column's place among the Text fields
+
+  // The data: per set, the values of the spectral fields in column order and the label.
+  std::size_t sets = 0;
+  std::vector<double> values;
+  std::vector<std::string> labels;  // when there is a label column
+  // The first value of a spectral field that is not a finite number, set by set and in a set
+  // by wavelength; reported once the table is read, after the errors of its structure.
+  std::optional<BadValue> bad_value;
 };
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
@@ -108,13 +127,14 @@ std::vector<Token> tokenize(std::string_view line, const std::string& source, st
   return tokens;
 }
 
-bool is_reserved(const Token& t) {
-  if (t.quoted) return false;
+bool is_reserved_word(std::string_view text) {
   for (const char* word : {"BEGIN_DATA_FORMAT", "END_DATA_FORMAT", "BEGIN_DATA", "END_DATA", "NUMBER_OF_FIELDS",
                            "NUMBER_OF_SETS", "KEYWORD"})
-    if (t.text == word) return true;
+    if (text == word) return true;
   return false;
 }
+
+bool is_reserved(const Token& t) { return !t.quoted && is_reserved_word(t.text); }
 
 bool is_word(const Token& t, std::string_view word) { return !t.quoted && t.text == word; }
 
@@ -150,6 +170,42 @@ std::optional<double> spectral_wavelength_nm(std::string_view name) {
   return std::nullopt;
 }
 
+std::optional<std::size_t> find_field(const Table& t, std::initializer_list<std::string_view> names) {
+  for (std::string_view name : names)
+    for (std::size_t i = 0; i < t.fields.size(); ++i)
+      if (iequals(t.fields[i].name, name)) return i;
+  return std::nullopt;
+}
+
+// The spectral fields of a data format, sorted by wavelength (stable: equal wavelengths, an
+// error reported later, in column order).
+std::vector<SpectralField> sorted_spectral_fields(const std::vector<Field>& fields) {
+  std::vector<SpectralField> spectral;
+  for (std::size_t i = 0; i < fields.size(); ++i)
+    if (const auto nm = spectral_wavelength_nm(fields[i].name)) spectral.push_back({i, *nm});
+  std::stable_sort(spectral.begin(), spectral.end(),
+                   [](const SpectralField& a, const SpectralField& b) { return a.wavelength_nm < b.wavelength_nm; });
+  return spectral;
+}
+
+// How the sets of t are read, from its data format: which fields are numbers and where their
+// values go, and which field labels the set.
+void prepare_data(Table& t) {
+  t.spectral = sorted_spectral_fields(t.fields);
+  t.kinds.assign(t.fields.size(), FieldKind::Text);
+  for (const SpectralField& f : t.spectral) t.kinds[f.column] = FieldKind::Number;
+  std::vector<std::size_t> slot_of_column(t.fields.size(), 0);
+  for (std::size_t column = 0, slot = 0; column < t.fields.size(); ++column)
+    if (t.kinds[column] == FieldKind::Number) slot_of_column[column] = slot++;
+  t.spectral_slot.clear();
+  for (const SpectralField& f : t.spectral) t.spectral_slot.push_back(slot_of_column[f.column]);
+  const auto label_field = find_field(t, {"SAMPLE_NAME", "SampleName", "Sample_Name"});
+  t.label_column = label_field ? label_field : find_field(t, {"SAMPLE_ID", "SampleID", "Sample_ID"});
+  if (t.label_column)
+    t.label_text = static_cast<std::size_t>(
+        std::count(t.kinds.begin(), t.kinds.begin() + static_cast<std::ptrdiff_t>(*t.label_column), FieldKind::Text));
+}
+
 std::string format_nm(double nm) { return fmt::format("{:g}", nm); }
 
 std::string field_list(const std::vector<Field>& fields) {
@@ -167,14 +223,16 @@ class Parser {
   // Reads tables up to and including the first with spectral fields (later tables are not
   // read). Returns all tables read; the last is the spectral one, if any.
   std::vector<Table> parse(std::string_view text_with_bom) {
+    // Lines as std::getline splits them: at '\n', a final line without one included. A set
+    // of plain fields is read in place (read_set_in_place); every other line is tokenized.
     const std::string_view text = without_utf8_bom(text_with_bom);
-    // Lines as std::getline splits them: at '\n', a final line without one included.
-    for (std::size_t position = 0; position < text.size();) {
-      const std::size_t newline = text.find('\n', position);
-      const std::string_view line =
-          text.substr(position, newline == std::string_view::npos ? std::string_view::npos : newline - position);
-      position = newline == std::string_view::npos ? text.size() : newline + 1;
-      ++line_number_;
+    text_size_ = text.size();
+    DelimitedTextReader reader(text, DelimitedTextReader::kBlankSeparated);
+    std::string_view line;
+    for (;;) {
+      if (state_ == State::Data && read_set_in_place(reader)) continue;
+      if (!reader.next_line(line)) break;
+      line_number_ = reader.record_line();
       const auto tokens = tokenize(line, source_, line_number_);
       if (tokens.empty()) continue;
       any_content_ = true;
@@ -219,6 +277,39 @@ class Parser {
   }
 
   Table& table() { return tables_.back(); }
+
+  // A set whose fields are plain — the spectral ones numbers, the others unquoted words or
+  // strings without "" — straight from the text (DelimitedTextReader::next_number_record):
+  // true when it was one. Anything else (END_DATA, a wrong count, a value that is not a
+  // number, a comment alone) is left to data(), which says what is wrong.
+  bool read_set_in_place(DelimitedTextReader& reader) {
+    Table& t = table();
+    const auto mark = reader.mark();
+    const std::size_t values_before = t.values.size();
+    if (!reader.next_number_record(t.kinds, t.values, &texts_)) return false;
+    if (t.kinds[0] == FieldKind::Text && is_reserved_word(texts_[0])) {  // END_DATA, or a misplaced keyword
+      t.values.resize(values_before);
+      reader.rewind(mark);
+      return false;
+    }
+    line_number_ = reader.record_line();
+    if (t.sets == 0) {
+      // Room for as many sets as there are bytes for sets like the first (NUMBER_OF_SETS at
+      // most), so that the values are not copied as they grow.
+      const std::size_t remaining = text_size_ - reader.mark().position;
+      std::size_t sets = remaining / (reader.record_text().size() + 1) + 2;
+      if (t.number_of_sets) sets = std::min(sets, *t.number_of_sets);
+      t.values.reserve(sets * t.spectral.size());
+      if (t.label_column) t.labels.reserve(sets);
+    }
+    if (t.label_column) {
+      std::string_view label = texts_[t.label_text];
+      if (!label.empty() && label.front() == '"') label = label.substr(1, label.size() - 2);  // a quoted string
+      t.labels.emplace_back(label);
+    }
+    ++t.sets;
+    return true;
+  }
 
   void header(const std::vector<Token>& tokens) {
     Table& t = table();
@@ -292,6 +383,7 @@ class Parser {
                            "empty data format; expected field names between BEGIN_DATA_FORMAT (line " +
                                std::to_string(t.format_begin_line) + ") and END_DATA_FORMAT");
         if (t.number_of_fields) check_number_of_fields(t);
+        prepare_data(t);
         return;
       }
       if (is_reserved(token))
@@ -308,10 +400,10 @@ class Parser {
       expect_alone(tokens, "END_DATA");
       t.data_end_line = line_number_;
       state_ = State::AfterData;
-      if (t.number_of_sets && *t.number_of_sets != t.rows.size())
+      if (t.number_of_sets && *t.number_of_sets != t.sets)
         throw ParseError(source_, t.number_of_sets_line,
                          "NUMBER_OF_SETS is " + std::to_string(*t.number_of_sets) + " but " +
-                             std::to_string(t.rows.size()) + " sets were found between BEGIN_DATA (line " +
+                             std::to_string(t.sets) + " sets were found between BEGIN_DATA (line " +
                              std::to_string(t.data_begin_line) + ") and END_DATA (line " +
                              std::to_string(line_number_) + "); expected them to agree");
       return;
@@ -322,10 +414,21 @@ class Parser {
                            "; expected END_DATA after the last set");
     if (tokens.size() != t.fields.size())
       throw ParseError(source_, line_number_,
-                       "set " + std::to_string(t.rows.size() + 1) + " has " + std::to_string(tokens.size()) +
+                       "set " + std::to_string(t.sets + 1) + " has " + std::to_string(tokens.size()) +
                            " values; expected " + std::to_string(t.fields.size()) +
                            ", one per field of the data format (line " + std::to_string(t.format_begin_line) + ")");
-    t.rows.push_back(Row{tokens, line_number_});
+    // The spectral values, by wavelength: the first that is not a number is the one reported.
+    const std::size_t base = t.values.size();
+    t.values.resize(base + t.spectral.size());
+    for (std::size_t i = 0; i < t.spectral.size(); ++i) {
+      const std::string& text = tokens[t.spectral[i].column].text;
+      const ParsedNumber parsed = parse_finite_number(text);
+      t.values[base + t.spectral_slot[i]] = parsed.value;
+      if (!parsed.ok() && !t.bad_value)
+        t.bad_value = BadValue{t.sets, line_number_, t.spectral[i].column, text, parsed.problem};
+    }
+    if (t.label_column) t.labels.push_back(tokens[*t.label_column].text);
+    ++t.sets;
   }
 
   void finish() {
@@ -380,17 +483,12 @@ class Parser {
 
   const std::string& source_;
   std::vector<Table> tables_;
+  std::vector<std::string_view> texts_;  // of read_set_in_place
+  std::size_t text_size_ = 0;
   State state_ = State::Start;
   std::size_t line_number_ = 0;
   bool any_content_ = false;
 };
-
-std::optional<std::size_t> find_field(const Table& t, std::initializer_list<std::string_view> names) {
-  for (std::string_view name : names)
-    for (std::size_t i = 0; i < t.fields.size(); ++i)
-      if (iequals(t.fields[i].name, name)) return i;
-  return std::nullopt;
-}
 
 std::optional<double> keyword_number(const Table& t, const std::string& key, const std::string& source) {
   const auto it = t.keywords.find(key);
@@ -424,11 +522,7 @@ bool is_emissive(const Table& t) {
 // which say for each column what it holds, are used, and a warning names the contradiction.
 std::vector<SpectralField> spectral_fields(const Table& t, const std::string& source,
                                            std::vector<std::string>& warnings) {
-  std::vector<SpectralField> fields;
-  for (std::size_t i = 0; i < t.fields.size(); ++i)
-    if (const auto nm = spectral_wavelength_nm(t.fields[i].name)) fields.push_back({i, *nm});
-  std::stable_sort(fields.begin(), fields.end(),
-                   [](const SpectralField& a, const SpectralField& b) { return a.wavelength_nm < b.wavelength_nm; });
+  std::vector<SpectralField> fields = t.spectral;
   for (std::size_t i = 1; i < fields.size(); ++i)
     if (fields[i].wavelength_nm == fields[i - 1].wavelength_nm) {
       const Field& a = t.fields[std::min(fields[i].column, fields[i - 1].column)];
@@ -478,28 +572,24 @@ std::vector<SpectralField> spectral_fields(const Table& t, const std::string& so
   return fields;
 }
 
-SpectralTable to_spectral_table(const Table& t, const std::string& source) {
+SpectralTable to_spectral_table(Table&& t, const std::string& source) {
   std::vector<std::string> warnings;
   const auto fields = spectral_fields(t, source, warnings);
-  if (t.rows.empty())
+  if (t.sets == 0)
     throw ParseError(source, t.data_end_line,
                      "no data sets between BEGIN_DATA (line " + std::to_string(t.data_begin_line) +
                          ") and END_DATA; expected at least one set");
+  if (const auto& bad = t.bad_value)
+    throw ParseError(source, bad->line,
+                     "set " + std::to_string(bad->set + 1) + ", field '" + t.fields[bad->column].name +
+                         "': " + number_problem_message(bad->text, bad->problem));
 
-  const auto rows = static_cast<Eigen::Index>(fields.size());
-  const auto cols = static_cast<Eigen::Index>(t.rows.size());
-  Eigen::MatrixXd values(rows, cols);
-  for (Eigen::Index c = 0; c < cols; ++c) {
-    const Row& row = t.rows[static_cast<std::size_t>(c)];
-    for (Eigen::Index r = 0; r < rows; ++r) {
-      const SpectralField& f = fields[static_cast<std::size_t>(r)];
-      const std::string& text = row.values[f.column].text;
-      const ParsedNumber parsed = parse_finite_number(text);
-      if (!parsed.ok())
-        throw ParseError(source, row.line, "set " + std::to_string(c + 1) + ", field '" + t.fields[f.column].name +
-                                               "': " + number_problem_message(text, parsed.problem));
-      values(r, c) = parsed.value;
-    }
+  const std::size_t bands = fields.size();
+  Eigen::MatrixXd values(static_cast<Eigen::Index>(bands), static_cast<Eigen::Index>(t.sets));
+  for (std::size_t c = 0; c < t.sets; ++c) {
+    const double* const set = t.values.data() + c * bands;
+    double* const column = values.col(static_cast<Eigen::Index>(c)).data();
+    for (std::size_t r = 0; r < bands; ++r) column[r] = set[t.spectral_slot[r]];
   }
 
   SpectralTable result;
@@ -522,14 +612,9 @@ SpectralTable to_spectral_table(const Table& t, const std::string& source) {
     result.metadata["scale"] = "percent";
   }
 
-  std::vector<std::string> labels;
-  const auto label_field = find_field(t, {"SAMPLE_NAME", "SampleName", "Sample_Name"});
-  const auto id_field = find_field(t, {"SAMPLE_ID", "SampleID", "Sample_ID"});
-  const auto column = label_field ? label_field : id_field;
-  for (std::size_t i = 0; i < t.rows.size(); ++i) {
-    std::string label = column ? t.rows[i].values[*column].text : std::string();
-    labels.push_back(label.empty() ? std::to_string(i + 1) : std::move(label));
-  }
+  std::vector<std::string> labels = t.label_column ? std::move(t.labels) : std::vector<std::string>(t.sets);
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    if (labels[i].empty()) labels[i] = std::to_string(i + 1);
 
   std::vector<double> wavelengths;
   for (const auto& f : fields) wavelengths.push_back(f.wavelength_nm);
@@ -555,7 +640,7 @@ SpectralTable read_cgats(std::istream& input, const std::string& source_name) {
 
 SpectralTable read_cgats_text(std::string_view text, const std::string& source_name) {
   Parser parser(source_name);
-  const std::vector<Table> tables = parser.parse(text);
+  std::vector<Table> tables = parser.parse(text);
   if (tables.empty()) throw ParseError(source_name, 0, "no tables; expected spectral data");
   if (!Parser::has_spectral_fields(tables.back())) {
     const Table& first = tables.front();
@@ -566,7 +651,7 @@ SpectralTable read_cgats_text(std::string_view text, const std::string& source_n
                      "no SPEC_<nm>/SPECTRAL_<nm> fields; expected spectral data (fields: " + field_list(first.fields) +
                          ")" + hint);
   }
-  return to_spectral_table(tables.back(), source_name);
+  return to_spectral_table(std::move(tables.back()), source_name);
 }
 
 SpectralTable read_cgats_file(const std::string& path) { return read_cgats_text(read_text_file(path), path); }

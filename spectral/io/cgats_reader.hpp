@@ -17,7 +17,9 @@
 //   END_DATA
 //
 // '#' starts a comment outside quoted strings. A file may hold several tables, each with its
-// own identifier and keywords; the first table with spectral fields is read.
+// own identifier and keywords; the first table with spectral fields is read. Sets are read in
+// place by the record scanner the CSV reader uses (delimited_text.hpp, blank-separated text),
+// their values by the number grammar of text_input.hpp.
 //
 // Spectral fields are named SPEC_<nm> (Argyll), SPECTRAL_<nm>, SPECTRAL_NM<nm>,
 // SPECTRAL_NM_<nm>, nm<nm> or NM_<nm> (i1Profiler), <nm> an integer or decimal wavelength;

@@ -122,11 +122,9 @@ class SpectralCsvParser {
   }
 
  private:
-  // A cell read as a number, with the decimal comma where the separator allows it.
-  ParsedNumber number(std::string_view cell) const {
-    const bool decimal_comma = separator_ != ',' && cell.find(',') != std::string_view::npos;
-    return parse_finite_number(cell, decimal_comma ? ',' : '.');
-  }
+  // A cell read as a number, in the decimal mark the reader gives it (',' where the
+  // separator allows it and the cell has one).
+  ParsedNumber number(std::string_view cell) const { return reader_.number(cell); }
 
   // The next record that is not blank or a comment; comments before the header are read as
   // metadata. False at the end.
@@ -259,6 +257,7 @@ class SpectralCsvParser {
     const std::size_t row_bytes = std::max<std::size_t>(reader_.record_text().size(), 1);
     values_.reserve(labels_.size() * (input_.size() / row_bytes + 1));
     read_columns_row(columns);
+    const std::vector<FieldKind> kinds(columns, FieldKind::Number);
     std::vector<double> row;
     row.reserve(columns);
     for (;;) {
@@ -268,7 +267,7 @@ class SpectralCsvParser {
       if (reader_.at_end()) break;
       const auto mark = reader_.mark();
       row.clear();
-      if (reader_.next_number_record(row, columns) && row[0] > wavelengths_.back()) {
+      if (reader_.next_number_record(kinds, row) && row[0] > wavelengths_.back()) {
         wavelengths_.push_back(row[0]);
         values_.insert(values_.end(), row.begin() + 1, row.end());
         continue;
@@ -321,6 +320,8 @@ class SpectralCsvParser {
     // Without columns after the wavelengths, rows of unquoted labels and plain numbers take
     // the reader's fast path; other rows, and rows it refuses, are read field by field.
     const bool fast = run_.last == header_cells_.size();
+    std::vector<FieldKind> kinds(header_cells_.size(), FieldKind::Number);
+    std::fill(kinds.begin(), kinds.begin() + static_cast<std::ptrdiff_t>(run_.first), FieldKind::Text);
     std::vector<std::string_view> labels;
     for (;;) {
       if (fast) {
@@ -329,7 +330,7 @@ class SpectralCsvParser {
         }
         if (reader_.at_end()) break;
         const auto mark = reader_.mark();
-        if (reader_.next_number_record(values_, header_cells_.size(), run_.first, &labels)) {
+        if (reader_.next_number_record(kinds, values_, &labels)) {
           std::string name = run_.first > 0 ? std::string(labels[name_at]) : std::string();
           labels_.push_back(name.empty() ? "line " + std::to_string(reader_.record_line()) : std::move(name));
           continue;

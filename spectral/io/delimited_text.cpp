@@ -1,6 +1,7 @@
 #include "spectral/io/delimited_text.hpp"
 
 #include <array>
+#include <cstring>
 
 #include "spectral/errors.hpp"
 #include "spectral/io/text_input.hpp"
@@ -90,45 +91,97 @@ bool DelimitedTextReader::next_record(std::vector<std::string_view>& fields, con
   return true;
 }
 
-bool DelimitedTextReader::next_number_record(std::vector<double>& values, std::size_t field_count,
-                                             std::size_t leading_text_fields, std::vector<std::string_view>* leading_text) {
+char DelimitedTextReader::decimal_mark(std::string_view field) const {
+  const bool comma_allowed = separator_ == ';' || separator_ == '\t';
+  return comma_allowed && field.find(',') != std::string_view::npos ? ',' : '.';
+}
+
+bool DelimitedTextReader::next_number_record(std::span<const FieldKind> kinds, std::vector<double>& values,
+                                             std::vector<std::string_view>* texts) {
+  if (texts != nullptr) texts->clear();
+  if (kinds.empty()) return false;
+  return separator_ == kBlankSeparated ? scan_number_record<true>(kinds, values, texts)
+                                       : scan_number_record<false>(kinds, values, texts);
+}
+
+// kBlanks: blank-separated text; else fields separated by separator_.
+template <bool kBlanks>
+bool DelimitedTextReader::scan_number_record(std::span<const FieldKind> kinds, std::vector<double>& values,
+                                             std::vector<std::string_view>* texts) {
   const char* const begin = text_.data();
   const char* const end = begin + text_.size();
   const char* p = begin + position_;
   const std::size_t values_before = values.size();
-  const auto is_padding = [this](char c) { return (c == ' ' || c == '\t' || c == '\r') && c != separator_; };
+  const char separator = separator_;
+  // Blanks around a field: between fields of blank-separated text, padding otherwise.
+  const auto is_padding = [&](char c) {
+    if constexpr (kBlanks) return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+    else return (c == ' ' || c == '\t' || c == '\r') && c != separator;
+  };
+  // Where a field ends: a separator (kBlanks: a blank), the line break or the end of the text.
+  const auto ends_field = [&](const char* q) { return q == end || *q == '\n' || *q == separator || is_padding(*q); };
   const auto fail = [&] {
     values.resize(values_before);
+    if (texts != nullptr) texts->clear();
     return false;
   };
-  if (leading_text != nullptr) leading_text->clear();
   for (std::size_t field = 0;; ++field) {
     while (p < end && is_padding(*p)) ++p;
-    if (field < leading_text_fields) {
+    if constexpr (kBlanks) {
+      // Fields end at the line break or at a comment.
+      if (p == end || *p == '\n' || *p == '#') {
+        if (field != kinds.size()) return fail();
+        break;
+      }
+      if (field == kinds.size()) return fail();
+    }
+    if (kinds[field] == FieldKind::Text) {
       const char* const start = p;
-      while (p < end && *p != separator_ && *p != '\n' && *p != '"') ++p;
-      if (p == end || *p != separator_) return fail();  // quoted, or the record ends in its labels
-      if (leading_text != nullptr) leading_text->push_back(trim_blanks(std::string_view(start, static_cast<std::size_t>(p - start))));
+      if (p < end && *p == '"') {
+        if constexpr (!kBlanks) return fail();
+        const char* close = p + 1;
+        while (close < end && *close != '"' && *close != '\n') ++close;
+        // Not closed on its line, or with a doubled quote to unescape.
+        if (close == end || *close == '\n' || (close + 1 < end && close[1] == '"')) return fail();
+        p = close + 1;
+      } else if constexpr (kBlanks) {
+        while (!ends_field(p)) ++p;
+      } else {  // blanks inside the field are part of it
+        while (p < end && *p != separator && *p != '\n') ++p;
+      }
+      if (texts != nullptr) texts->push_back(trim_blanks(std::string_view(start, static_cast<std::size_t>(p - start))));
+    } else {
+      double value = 0;
+      const char* stop = parse_finite_number_prefix(p, end, last_decimal_mark_, value);
+      if (stop == nullptr || !ends_field(stop)) {
+        // Not a number in the last number's mark: in the mark of this field, if that differs.
+        const char* field_end = p;
+        while (!ends_field(field_end)) ++field_end;
+        const char mark = decimal_mark(std::string_view(p, static_cast<std::size_t>(field_end - p)));
+        if (mark == last_decimal_mark_) return fail();
+        last_decimal_mark_ = mark;
+        stop = parse_finite_number_prefix(p, end, mark, value);
+        if (stop != field_end) return fail();
+      }
+      values.push_back(value);
+      p = stop;
+    }
+    if constexpr (kBlanks) {
+      if (!ends_field(p)) return fail();  // e.g. "A1"0.5: the caller splits that
+    } else {
+      while (p < end && is_padding(*p)) ++p;
+      const bool last_field = p == end || *p == '\n';
+      if (last_field != (field + 1 == kinds.size())) return fail();
+      if (last_field) break;
+      if (*p != separator) return fail();
       ++p;
-      continue;
     }
-    // The decimal mark of the last number first: a file of decimal commas parses each number once.
-    double value = 0;
-    const char* stop = parse_finite_number_prefix(p, end, decimal_mark_, value);
-    const char other_mark = decimal_mark_ == '.' ? ',' : '.';
-    if (stop != nullptr && stop < end && *stop == other_mark && separator_ != ',') {
-      stop = parse_finite_number_prefix(p, end, other_mark, value);
-      decimal_mark_ = other_mark;
+  }
+  if constexpr (kBlanks) {
+    if (p < end && *p == '#') {  // the comment, to the end of the line
+      const void* const newline = std::memchr(p, '\n', static_cast<std::size_t>(end - p));
+      p = newline == nullptr ? end : static_cast<const char*>(newline);
     }
-    if (stop == nullptr) return fail();
-    values.push_back(value);
-    p = stop;
-    while (p < end && is_padding(*p)) ++p;
-    const bool last_field = p == end || *p == '\n';
-    if (last_field != (field + 1 == field_count)) return fail();
-    if (last_field) break;
-    if (*p != separator_) return fail();
-    ++p;
   }
   record_line_ = line_;
   const char* const record_begin = begin + position_;
@@ -139,6 +192,19 @@ bool DelimitedTextReader::next_number_record(std::vector<double>& values, std::s
     ++line_;
   }
   position_ = static_cast<std::size_t>(p - begin);
+  return true;
+}
+
+bool DelimitedTextReader::next_line(std::string_view& line) {
+  if (position_ >= text_.size()) return false;
+  record_line_ = line_;
+  std::size_t newline = text_.find('\n', position_);
+  if (newline == std::string_view::npos) newline = text_.size();
+  line = text_.substr(position_, newline - position_);
+  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  record_text_ = line;
+  position_ = newline == text_.size() ? newline : newline + 1;
+  if (newline != text_.size()) ++line_;
   return true;
 }
 

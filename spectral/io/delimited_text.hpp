@@ -6,19 +6,40 @@
 // quotes) are not part of it, a lone CR before LF is dropped, and the separator may be ';'
 // or tab.
 //
+// Blank-separated text (separator kBlankSeparated), the data of CGATS.17 (ISO 28178): fields
+// are separated by runs of blanks (space, tab, CR, VT, FF), a field that starts with '"' is a
+// string up to the next lone '"' on the same line, and '#' at the start of a field begins a
+// comment that runs to the end of the line. Of such text the reader reads rows of numbers
+// (next_number_record) and whole lines (next_line); the lines next_number_record refuses are
+// the caller's to split, with its own messages (next_record and skip_blank_or_comment_line
+// are for the separators above).
+//
 // One pass over the text, no copy of a field but of a quoted one holding "" (rare): the
 // fields are views into the text, valid while the text and the reader live.
 
 #include <cstddef>
 #include <deque>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "spectral/io/text_input.hpp"
+
 namespace specshade {
+
+// What next_number_record reads a field as.
+enum class FieldKind : unsigned char {
+  Text,    // a view of the field, whatever it holds
+  Number,  // a number, parsed in place
+};
 
 class DelimitedTextReader {
  public:
+  // The separator of blank-separated text.
+  static constexpr char kBlankSeparated = ' ';
+
+  // separator: ',', ';', tab or kBlankSeparated.
   DelimitedTextReader(std::string_view text, char separator) : text_(text), separator_(separator) {}
 
   // The next record's fields into fields (cleared first); false at the end of the text. A
@@ -31,17 +52,31 @@ class DelimitedTextReader {
   // for a blank line). False, consuming nothing, at a record or at the end of the text.
   bool skip_blank_or_comment_line(std::string_view& comment);
 
+  // The next line as written into line, without its line break (LF, or CRLF); false at the
+  // end of the text. A last line without a line break is a line. Its number is record_line().
+  bool next_line(std::string_view& line);
+
   bool at_end() const { return position_ >= text_.size(); }
 
   // The fast path of a row of numbers: reads the next record straight from the text when it
-  // has exactly field_count fields, the first leading_text_fields of them unquoted text (their
-  // views, trimmed, into leading_text) and the others each an unquoted number by
-  // parse_finite_number_prefix (text_input.hpp; with ',' as the decimal mark where a number
-  // stops at ',' and the separator is not ','), padded only by blanks, and appends the
-  // numbers to values. Returns false otherwise, consuming nothing and leaving values as it
-  // was: the caller then reads the record with next_record, which tells what is wrong.
-  bool next_number_record(std::vector<double>& values, std::size_t field_count, std::size_t leading_text_fields = 0,
-                          std::vector<std::string_view>* leading_text = nullptr);
+  // has exactly kinds.size() fields, each of its kind, and they are simple: a Number field an
+  // unquoted number by parse_finite_number_prefix (text_input.hpp) in the decimal mark of
+  // decimal_mark below, followed only by blanks; a Text field unquoted or, in blank-separated
+  // text, quoted on one line without a doubled quote (and followed by a blank or the end of
+  // the line). It appends the numbers to values and the Text fields (trimmed; a quoted one
+  // with its quotes, so that "END_DATA" is told from END_DATA) to texts (cleared first), and
+  // returns true. Otherwise it returns false, consuming nothing and leaving values as it was:
+  // the caller then reads the record another way (next_record), which tells what is wrong
+  // with it. A blank line, or a comment line of blank-separated text, is never such a record.
+  bool next_number_record(std::span<const FieldKind> kinds, std::vector<double>& values,
+                          std::vector<std::string_view>* texts = nullptr);
+
+  // The decimal mark of field, a number of this text: ',' where the field holds one and the
+  // separator is ';' or tab (the files of locales that write 0,5), else '.'. Every number the
+  // reader parses, on either path, is read in this mark.
+  char decimal_mark(std::string_view field) const;
+  // field (a field of next_record, trimmed) read as a number in its decimal mark.
+  ParsedNumber number(std::string_view field) const { return parse_finite_number(field, decimal_mark(field)); }
 
   // Where the reader is, to come back to (a record the caller wants to read again).
   struct Mark {
@@ -61,9 +96,15 @@ class DelimitedTextReader {
   std::size_t position_ = 0;
   std::size_t line_ = 1;  // line of position_
   std::size_t record_line_ = 0;
-  char decimal_mark_ = '.';  // of next_number_record's last number that needed a choice
+  // The decimal mark of next_number_record's last number: tried first on the next (a file of
+  // decimal commas parses each number once).
+  char last_decimal_mark_ = '.';
   std::string_view record_text_;
   std::deque<std::string> unescaped_;  // quoted fields with "" in them, kept for the views
+
+  template <bool kBlanks>
+  bool scan_number_record(std::span<const FieldKind> kinds, std::vector<double>& values,
+                          std::vector<std::string_view>* texts);
 };
 
 // The separator of text: ';' if it occurs (outside quotes) on more than half of the first 50

@@ -36,12 +36,30 @@ bool is_nan_with_payload(std::string_view unsigned_token) {
 
 // Whether the significand of a number (the part before its exponent) has a non-zero digit:
 // a number that does and reads as zero has underflowed.
-bool has_nonzero_significand(std::string_view number) {
-  for (const char c : number) {
-    if (c == 'e' || c == 'E') return false;
-    if (c >= '1' && c <= '9') return true;
+bool has_nonzero_significand(const char* first, const char* last) {
+  for (; first != last; ++first) {
+    if (*first == 'e' || *first == 'E') return false;
+    if (*first >= '1' && *first <= '9') return true;
   }
   return false;
+}
+
+// The number at the start of [first, last) by the grammar of text_input.hpp, finite or not:
+// a pointer past it (nullptr when there is none), its value in value, and in in_range
+// whether it is a finite double. Not in range: what fast_float reads as NaN or infinity (its
+// spellings, and an overflow) and an underflow to zero.
+inline const char* scan_number(const char* first, const char* last, char decimal_mark, double& value, bool& in_range) {
+  // std::from_chars and fast_float take '-' only; one '+' is taken here.
+  if (first < last && *first == '+') {
+    ++first;
+    if (first < last && (*first == '+' || *first == '-')) return nullptr;
+  }
+  if (first == last) return nullptr;
+  const auto [stop, error] = fast_float::from_chars_advanced(
+      first, last, value, fast_float::parse_options(fast_float::chars_format::general, decimal_mark));
+  if (error != std::errc()) return nullptr;
+  in_range = std::isfinite(value) && !(value == 0.0 && has_nonzero_significand(first, stop));
+  return stop;
 }
 
 }  // namespace
@@ -75,39 +93,22 @@ bool is_non_finite_spelling(std::string_view token) {
 }
 
 ParsedNumber parse_finite_number(std::string_view token, char decimal_mark) {
-  const auto problem = [](NumberProblem p) { return ParsedNumber{0.0, p}; };
-  std::string_view number = token;
-  // std::from_chars and fast_float take '-' only; one '+' is taken here.
-  if (!number.empty() && number.front() == '+') {
-    number.remove_prefix(1);
-    if (!number.empty() && (number.front() == '+' || number.front() == '-')) return problem(NumberProblem::NotANumber);
-  }
-  if (number.empty()) return problem(NumberProblem::NotANumber);
+  const char* const end = token.data() + token.size();
   double value = 0;
-  const char* const end = number.data() + number.size();
-  const auto [stop, error] = fast_float::from_chars_advanced(
-      number.data(), end, value, fast_float::parse_options(fast_float::chars_format::general, decimal_mark));
-  if (error != std::errc() || stop != end)  // "1.#inf" stops after "1."
-    return problem(is_non_finite_spelling(token) ? NumberProblem::NonFiniteSpelling : NumberProblem::NotANumber);
-  // fast_float reads nan and inf, and an overflow as infinity.
-  if (!std::isfinite(value))
-    return problem(is_non_finite_spelling(token) ? NumberProblem::NonFiniteSpelling : NumberProblem::OutOfRange);
-  if (value == 0.0 && has_nonzero_significand(number)) return problem(NumberProblem::OutOfRange);
-  return ParsedNumber{value, NumberProblem::None};
+  bool in_range = false;
+  const char* const stop = scan_number(token.data(), end, decimal_mark, value, in_range);
+  const bool whole = stop != nullptr && stop == end;
+  if (whole && in_range) return ParsedNumber{value, NumberProblem::None};
+  // Not a finite number: a spelling of NaN or infinity ("1.#inf" stops after "1."), a whole
+  // number beyond the range of double, or something else.
+  if (is_non_finite_spelling(token)) return ParsedNumber{0.0, NumberProblem::NonFiniteSpelling};
+  return ParsedNumber{0.0, whole ? NumberProblem::OutOfRange : NumberProblem::NotANumber};
 }
 
 const char* parse_finite_number_prefix(const char* first, const char* last, char decimal_mark, double& value) {
-  if (first < last && *first == '+') {
-    ++first;
-    if (first < last && (*first == '+' || *first == '-')) return nullptr;
-  }
-  if (first == last) return nullptr;
-  const auto [stop, error] = fast_float::from_chars_advanced(
-      first, last, value, fast_float::parse_options(fast_float::chars_format::general, decimal_mark));
-  if (error != std::errc() || !std::isfinite(value)) return nullptr;
-  if (value == 0.0 && has_nonzero_significand(std::string_view(first, static_cast<std::size_t>(stop - first))))
-    return nullptr;
-  return stop;
+  bool in_range = false;
+  const char* const stop = scan_number(first, last, decimal_mark, value, in_range);
+  return in_range ? stop : nullptr;
 }
 
 std::string number_problem_message(std::string_view token, NumberProblem problem) {

@@ -10,11 +10,13 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <tuple>
 
 #include "spectral/colour/colour_models.hpp"
 #include "spectral/errors.hpp"
+#include "spectral/upsampling/jakob2019_table_file.hpp"
 
 namespace specshade {
 
@@ -262,14 +264,29 @@ Jakob2019Fit jakob2019_refine(const UpsamplingSpace& space, const Eigen::Vector3
                              max_iterations, tolerance_delta_E76);
 }
 
-Jakob2019Table::Jakob2019Table(const UpsamplingSpace& space, Jakob2019Options options)
-    : space_(&space), options_(options) {
+void Jakob2019Table::make_scale() {
   const int res = options_.resolution;
   if (res < 3) throw InvalidArgument(fmt::format("jakob2019 table: resolution must be >= 3, got {}", res));
   if (!(options_.infrared_weight >= 0.0) || !std::isfinite(options_.infrared_weight))
     throw InvalidArgument("jakob2019 table: the infrared weight must be finite and >= 0");
   scale_.resize(static_cast<std::size_t>(res));
   for (int k = 0; k < res; ++k) scale_[static_cast<std::size_t>(k)] = smoothstep(smoothstep(k / double(res - 1)));
+}
+
+Jakob2019Table::Jakob2019Table(const UpsamplingSpace& space, Jakob2019Options options, std::vector<double> nodes,
+                               double max_node_delta_E76)
+    : space_(&space), options_(options), data_(std::move(nodes)), max_node_delta_E76_(max_node_delta_E76) {
+  make_scale();
+  const std::size_t res = static_cast<std::size_t>(options_.resolution);
+  if (data_.size() != 3 * res * res * res * 3)
+    throw InvalidArgument(fmt::format("jakob2019 table: {} coefficients for resolution {}; expected 3 x {}^3 x 3 = {}",
+                                      data_.size(), res, res, 3 * res * res * res * 3));
+}
+
+Jakob2019Table::Jakob2019Table(const UpsamplingSpace& space, Jakob2019Options options)
+    : space_(&space), options_(options) {
+  make_scale();
+  const int res = options_.resolution;
   data_.assign(static_cast<std::size_t>(3) * res * res * res * 3, 0.0);
 
   // Start brightness: the node nearest z = 0.25, where fits converge easily from grey.
@@ -414,8 +431,11 @@ const Jakob2019Table& jakob2019_table(std::string_view space_name, const Jakob20
   static std::map<std::tuple<std::string, int, double>, std::unique_ptr<Jakob2019Table>> tables;
   const std::lock_guard<std::mutex> lock(mutex);
   auto& slot = tables[std::make_tuple(space.name, options.resolution, options.infrared_weight)];
-  if (!slot) slot = std::make_unique<Jakob2019Table>(space, options);
-  return *slot;
+  if (slot) return *slot;
+  if (options == Jakob2019Options{})
+    if (std::optional<Jakob2019Table> shipped = shipped_jakob2019_table(space))
+      return *(slot = std::make_unique<Jakob2019Table>(std::move(*shipped)));
+  return *(slot = std::make_unique<Jakob2019Table>(space, options));
 }
 
 Jakob2019Fit jakob2019_refine_from_table(const Jakob2019Table& table, const Eigen::Vector3d& rgb,

@@ -9,8 +9,9 @@
 // integration range of upsampling_space.hpp), not in nanometres: the coefficients stay of
 // order 1-1000 and the Gauss-Newton systems well conditioned.
 //
-// Coefficients for an RGB triple come from a precomputed table, as in the paper: for each
-// largest component l (3 blocks), each brightness node z_k = s(s(k / (res − 1))) with the
+// Coefficients for an RGB triple come from a precomputed table, as in the paper (fitted once
+// and shipped as a data file: jakob2019_table below): for each largest component l (3
+// blocks), each brightness node z_k = s(s(k / (res − 1))) with the
 // smoothstep s(u) = u²(3 − 2u) (the paper's scale, dense near black and white), and each of
 // res × res values of the other two components divided by the largest, the coefficients whose
 // spectrum has that RGB. Each node is a non-linear least-squares fit in CIELAB (residual
@@ -111,6 +112,11 @@ class Jakob2019Table {
  public:
   // Fits every node (3 res³ fits). Throws InvalidArgument for resolution < 3 or a negative weight.
   Jakob2019Table(const UpsamplingSpace& space, Jakob2019Options options);
+  // The table of nodes fitted before (3 res³ coefficient triples in the order of node(), as
+  // its data file holds them: jakob2019_table_file.hpp), with the max_node_delta_E76 of
+  // that fit. Throws InvalidArgument for resolution < 3 or a wrong number of nodes.
+  Jakob2019Table(const UpsamplingSpace& space, Jakob2019Options options, std::vector<double> nodes,
+                 double max_node_delta_E76);
 
   // Interpolated coefficients of rgb in [0, 1]³ (no refinement). Black maps to
   // kJakob2019Black. Throws InvalidArgument for rgb outside [0, 1] or non-finite.
@@ -128,8 +134,11 @@ class Jakob2019Table {
   // Largest ΔE76 of a node fit to its target among the nodes the infrared bound does not
   // act on (node 0, a copy, excluded), for diagnostics.
   double max_node_delta_E76() const { return max_node_delta_E76_; }
+  // Every node's coefficients, in the order of node(): l, then k, j, i (i fastest), then c0-c2.
+  const std::vector<double>& nodes() const { return data_; }
 
  private:
+  void make_scale();  // checks the options, then computes scale_
   std::size_t index(int l, int k, int j, int i) const;
   const UpsamplingSpace* space_;
   Jakob2019Options options_;
@@ -141,8 +150,11 @@ class Jakob2019Table {
 // Coefficients of a spectrum ~0 everywhere (S(−1e4) = 2.5e-9): what black maps to.
 inline const Eigen::Vector3d kJakob2019Black{0.0, 0.0, -1e4};
 
-// The table of a space, generated on first use and kept for the process (keyed by space
-// name and options; thread-safe: concurrent first uses wait for one generation).
+// The table of a space, made on first use and kept for the process (keyed by space name and
+// options; thread-safe: concurrent first uses wait for one). With the default options it is
+// read from the space's data file where this build has one (jakob2019_table_file.hpp:
+// data/upsampling/jakob2019_<space>.csv, embedded; sRGB's ships, and without it this is an
+// error naming the file and the command that makes it); otherwise it is fitted here.
 const Jakob2019Table& jakob2019_table(std::string_view space, const Jakob2019Options& options = {});
 
 // jakob2019_refine from the table's interpolated coefficients, restarted from the nodes of
