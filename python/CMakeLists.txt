@@ -18,7 +18,7 @@ target_link_libraries(_specshade PRIVATE specshade::spectral specshade::shading 
 set_target_properties(_specshade PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SPECSHADE_PYTHON_PACKAGE_DIR})
 
 # The pure-Python files, copied into the build tree's package (re-copied when they change).
-set(package_files __init__.py __init__.pyi py.typed)
+set(package_files __init__.py __init__.pyi py.typed dask.py dask.pyi)
 foreach(file IN LISTS package_files)
   configure_file(specshade/${file} ${SPECSHADE_PYTHON_PACKAGE_DIR}/${file} COPYONLY)
 endforeach()
