@@ -62,6 +62,7 @@ struct ImageCommandOptions {
   std::string output;
   std::string png;
   bool half = false;
+  std::string compression = "zip";
   bool quiet = false;
 };
 
@@ -133,6 +134,11 @@ Command add_image_command(CLI::App& app) {
       ->required();
   sub->add_option("--png", o->png, "Also write the image as an sRGB display shows it")->check(image_file_named(".png"));
   sub->add_flag("--half", o->half, "Write the EXR as half floats (default: 32-bit float)");
+  sub->add_option("--compression", o->compression,
+                  "EXR compression, lossless: zip (OpenEXR's default), piz (smaller on smooth images) or none (fastest "
+                  "to write: ZIP is most of the time of a large cube)")
+      ->check(CLI::IsMember({"zip", "piz", "none"}))
+      ->capture_default_str();
   sub->add_flag("-q,--quiet", o->quiet, "No progress or summary on standard error");
   add_colour_options(*sub, o->colour);
   // What the shared options mean for an image (pixels, not sample files).
@@ -166,7 +172,10 @@ Command add_image_command(CLI::App& app) {
 
             const RGBColourSpace& space = rgb_colour_space(settings.space);
             ExrRgbStripWriter exr(o->output, static_cast<int>(W), static_cast<int>(H), o->half ? ExrPixelType::Half : ExrPixelType::Float,
-                                  Chromaticities{space.primary_red_xy, space.primary_green_xy, space.primary_blue_xy, space.white_xy});
+                                  Chromaticities{space.primary_red_xy, space.primary_green_xy, space.primary_blue_xy, space.white_xy},
+                                  o->compression == "none"  ? ExrCompression::None
+                                  : o->compression == "piz" ? ExrCompression::Piz
+                                                            : ExrCompression::Zip);
             std::vector<Eigen::Array3d> shown(display ? W * H : 0);
             const std::size_t strip_rows = rows_per_strip(*source);  // 16 MB of float
             std::vector<float> strip(strip_rows * W * B);

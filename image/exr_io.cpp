@@ -204,13 +204,15 @@ struct ExrRgbStripWriter::File {
 };
 
 ExrRgbStripWriter::ExrRgbStripWriter(const std::string& path, int width, int height, ExrPixelType pixel_type,
-                                     const Chromaticities& chromaticities) {
+                                     const Chromaticities& chromaticities, ExrCompression compression) {
   check_chromaticities(chromaticities, path);
   if (width < 1 || height < 1)
     throw InvalidArgument(path + ": an image of " + std::to_string(width) + " x " + std::to_string(height) + " pixels");
   file_ = std::make_unique<File>(path, width, height, pixel_type);
   Imf::Header& header = file_->header;
-  header.compression() = Imf::ZIP_COMPRESSION;
+  header.compression() = compression == ExrCompression::Zip   ? Imf::ZIP_COMPRESSION
+                         : compression == ExrCompression::Piz ? Imf::PIZ_COMPRESSION
+                                                              : Imf::NO_COMPRESSION;
   Imf::addChromaticities(header, to_imf(chromaticities));
   for (const char* name : {"R", "G", "B"}) header.channels().insert(name, Imf::Channel(imf_type(pixel_type)));
   try {

@@ -34,6 +34,12 @@ enum class ExrPixelType {
   Float,  // 32-bit float: exactly the values of ImageRGB / SpectralImage
 };
 
+// Lossless compression of an EXR written strip by strip. ZIP (zlib on blocks of 16 scan lines,
+// OpenEXR's default level) is what every other writer here uses and every reader takes; PIZ
+// (wavelet + Huffman) is smaller on smooth images; none writes the floats as they are, 12 MB
+// for a 1024 x 1024 float RGB image, about 10x faster than ZIP.
+enum class ExrCompression { Zip, Piz, None };
+
 // CIE 1931 xy chromaticities of the RGB primaries and of the white (OpenEXR's
 // `chromaticities` attribute). The file stores them as float.
 struct Chromaticities {
@@ -68,7 +74,7 @@ void write_exr_rgb(const std::string& path, const ImageRGB& image, ExrPixelType 
 class ExrRgbStripWriter {
  public:
   ExrRgbStripWriter(const std::string& path, int width, int height, ExrPixelType pixel_type,
-                    const Chromaticities& chromaticities);
+                    const Chromaticities& chromaticities, ExrCompression compression = ExrCompression::Zip);
   ~ExrRgbStripWriter();
   ExrRgbStripWriter(const ExrRgbStripWriter&) = delete;
   ExrRgbStripWriter& operator=(const ExrRgbStripWriter&) = delete;

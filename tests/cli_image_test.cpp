@@ -94,6 +94,24 @@ TEST_F(CliImage, XyzEqualsColourUnderEachSetting) {
   }
 }
 
+// --compression: the same pixels, bit for bit, whatever the (lossless) compression; a name not
+// offered is refused before anything is written.
+TEST_F(CliImage, EveryCompressionHoldsTheSamePixels) {
+  const std::string cube = chart();
+  ASSERT_EQ(test_support::run_cli({"image", cube, "-o", path("zip.exr")}).status, 0);
+  const ExrRgbImage zip = read_exr_rgb(path("zip.exr"));
+  for (const std::string compression : {"piz", "none", "zip"}) {
+    const auto r = test_support::run_cli({"image", cube, "-o", path(compression + ".exr"), "--compression", compression});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const ExrRgbImage other = read_exr_rgb(path(compression + ".exr"));
+    EXPECT_TRUE(other.image == zip.image) << compression;
+  }
+  const auto bad = test_support::run_cli({"image", cube, "-o", path("bad.exr"), "--compression", "lzw"});
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("lzw not in {zip,piz,none}"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(path("bad.exr")));
+}
+
 TEST_F(CliImage, RgbEqualsColourInEveryLayoutAndType) {
   // The same chart in several layouts gives the same colours, each equal to `colour`'s RGB to
   // the precision of its storage (10000-step int16: 5e-5 in reflectance, so 1e-4 in RGB).
