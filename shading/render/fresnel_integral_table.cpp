@@ -11,41 +11,8 @@ namespace specshade {
 
 namespace {
 
-// The stencil of 4-point Lagrange interpolation in u on the uniform nodes: first node and
-// weights (shifted at the ends so that the stencil stays inside the table; linear when the
-// table has fewer than 3 intervals).
-struct Stencil {
-  std::size_t first = 0;
-  int count = 4;
-  double w[4] = {0, 0, 0, 0};
-};
-
-Stencil stencil(int intervals, double u) {
-  const double s = std::clamp(u, 0.0, 1.0) * intervals;
-  const int i = std::clamp(static_cast<int>(s), 0, intervals - 1);
-  Stencil st;
-  if (intervals < 3) {
-    st.first = static_cast<std::size_t>(i);
-    st.count = 2;
-    st.w[1] = s - i;
-    st.w[0] = 1.0 - st.w[1];
-    return st;
-  }
-  const int first = std::clamp(i - 1, 0, intervals - 3);
-  const double t = s - first;  // position relative to nodes first .. first + 3
-  st.first = static_cast<std::size_t>(first);
-  // The Lagrange basis on the nodes 0, 1, 2, 3, with the 1/6 and 1/2 as multiplications.
-  constexpr double kSixth = 1.0 / 6.0;
-  const double t1 = t - 1, t2 = t - 2, t3 = t - 3;
-  st.w[0] = -kSixth * (t1 * t2 * t3);
-  st.w[1] = 0.5 * (t * t2 * t3);
-  st.w[2] = -0.5 * (t * t1 * t3);
-  st.w[3] = kSixth * (t * t1 * t2);
-  return st;
-}
-
 FresnelIntegralTable::Values interpolate(const std::vector<FresnelIntegralTable::Values>& nodes, int intervals, double u) {
-  const Stencil st = stencil(intervals, u);
+  const FresnelIntegralTable::Stencil st = FresnelIntegralTable::stencil(intervals, u);
   FresnelIntegralTable::Values v = st.w[0] * nodes[st.first];
   for (int j = 1; j < st.count; ++j) v += st.w[j] * nodes[st.first + static_cast<std::size_t>(j)];
   return v;
@@ -105,12 +72,5 @@ FresnelIntegralTable FresnelIntegralTable::build(const std::function<Values(doub
   return table;
 }
 
-RGB FresnelIntegralTable::operator()(double cos_theta, Eigen::Index k) const {
-  const Stencil st = stencil(intervals_, std::sqrt(clamp_cosine(cos_theta)));
-  const double* g = nodes_.data() + (static_cast<std::size_t>(k) * static_cast<std::size_t>(intervals_ + 1) + st.first) * 3;
-  RGB v = st.w[0] * Eigen::Map<const Eigen::Array3d>(g);
-  for (int j = 1; j < st.count; ++j) v += st.w[j] * Eigen::Map<const Eigen::Array3d>(g + 3 * j);
-  return v;
-}
 
 }  // namespace specshade
