@@ -130,7 +130,8 @@ Command add_render_command(CLI::App& app) {
                 << " path in " << seconds << " s (set-up " << r.setup_seconds << " s, pixels " << r.pixel_seconds << " s";
             if (std::holds_alternative<ExactPath>(options.path))
               err << ", " << r.fresnel_tables << " Fresnel tables (" << r.fresnel_table_evaluations
-                  << " spectral evaluations, the largest " << r.largest_fresnel_table << " intervals)";
+                  << " spectral evaluations, the largest " << r.largest_fresnel_table
+                  << " intervals; looked up on dense tables of up to " << r.largest_dense_fresnel_table << " intervals)";
             err << ")";
             if (!pngs.empty()) err << "; " << clipped << " pixels clipped by the " << o->display.mode << " display";
             err << "\n";

@@ -94,9 +94,13 @@ std::unique_ptr<SpectralImageSource> open_spectral_image(const std::string& path
                         "file (.exr)");
 }
 
+std::size_t rows_per_strip(std::size_t width, std::size_t height, std::size_t bands, std::size_t max_values) {
+  const std::size_t row_values = std::max<std::size_t>(width * bands, 1);
+  return std::clamp<std::size_t>(max_values / row_values, 1, std::max<std::size_t>(height, 1));
+}
+
 std::size_t rows_per_strip(const SpectralImageSource& source, std::size_t max_values) {
-  const std::size_t row_values = std::max<std::size_t>(source.width() * source.band_count(), 1);
-  return std::clamp<std::size_t>(max_values / row_values, 1, std::max<std::size_t>(source.height(), 1));
+  return rows_per_strip(source.width(), source.height(), source.band_count(), max_values);
 }
 
 }  // namespace specshade

@@ -35,7 +35,13 @@ class SpectralImageSource {
 // whose wavelengths do not increase.
 std::unique_ptr<SpectralImageSource> open_spectral_image(const std::string& path);
 
-// Rows per strip so that a strip holds about max_values float values (at least one row).
-std::size_t rows_per_strip(const SpectralImageSource& source, std::size_t max_values = std::size_t{4} << 20);
+// Rows per strip of an image of width × height pixels and `bands` values a pixel, so that a
+// strip holds about max_values values (at least one row, at most the image): the unit in which
+// `specshade image`, Python's spectral_image_to_XYZ and specshade.dask read and convert cubes.
+// The default, 4 Mi values (16 MB of float), keeps the memory of a conversion small whatever
+// the cube's size, with reads large enough to go at the disk's speed.
+inline constexpr std::size_t kStripValues = std::size_t{4} << 20;
+std::size_t rows_per_strip(std::size_t width, std::size_t height, std::size_t bands, std::size_t max_values = kStripValues);
+std::size_t rows_per_strip(const SpectralImageSource& source, std::size_t max_values = kStripValues);
 
 }  // namespace specshade

@@ -119,9 +119,10 @@ TEST(FresnelIntegralTable, InterpolationErrorAtRandomAngles) {
       worst = std::max(worst, (table(c) - g).abs().maxCoeff() / CIE_RGB_luminance(g));
     }
     EXPECT_LE(worst, 4 * tolerance) << tolerance;
-    std::printf("[ measured ] gold conductor table, tolerance %.0e: %d intervals, max relative error at 2000 random "
-                "angles %.3g\n",
-                tolerance, table.intervals(), worst);
+    EXPECT_GT(table.dense_intervals(), 0) << "a smooth conductor term is looked up on the dense table";
+    std::printf("[ measured ] gold conductor table, tolerance %.0e: %d cubic intervals, %d dense, max relative error at "
+                "2000 random angles %.3g\n",
+                tolerance, table.intervals(), table.dense_intervals(), worst);
   }
   // Nodes include both ends: normal and grazing incidence are reproduced exactly.
   const FresnelIntegralTable table = FresnelIntegralTable::build(G, 1e-3);
@@ -129,6 +130,27 @@ TEST(FresnelIntegralTable, InterpolationErrorAtRandomAngles) {
   EXPECT_TRUE(((table(0.0) - G(0.0).array()).abs() <= 1e-15 * G(0.0).array().abs().maxCoeff()).all());
   EXPECT_TRUE(table(std::nan("")).allFinite());
   EXPECT_THROW(FresnelIntegralTable::build(G, 0.0), InvalidArgument);
+}
+
+// A term too curved for the dense table within its 2^13 intervals keeps the cubic lookups,
+// within the tolerance all the same. exp(50 c): linear interpolation's error h² G''/8 G needs
+// h <= 1.3e-5 for half of 1e-7 (80,000 intervals), and h <= 1.3e-3 for half of 1e-3.
+TEST(FresnelIntegralTable, TooCurvedForTheDenseTableKeepsTheCubicLookups) {
+  auto G = [](double c) { return FresnelIntegralTable::Values(Eigen::Vector3d::Constant(std::exp(50 * c))); };
+  const FresnelIntegralTable fine = FresnelIntegralTable::build(G, 1e-7);
+  EXPECT_EQ(fine.dense_intervals(), 0);
+  const FresnelIntegralTable coarse = FresnelIntegralTable::build(G, 1e-3);
+  EXPECT_GE(coarse.dense_intervals(), 512);
+  EXPECT_LE(coarse.dense_intervals(), 2048);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 2000; ++i) {
+    const double c = u(rng);
+    const double g = std::exp(50 * c);
+    EXPECT_EQ((fine(c) - fine.cubic(c)).abs().maxCoeff(), 0.0);
+    EXPECT_LE((fine(c) - g).abs().maxCoeff(), 4e-7 * g) << c;
+    EXPECT_LE((coarse(c) - g).abs().maxCoeff(), 4e-3 * g) << c;
+  }
 }
 
 // Schlick's form is linear in R0, so the RGB path's Schlick on C_0 and C_s is the integral of

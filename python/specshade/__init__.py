@@ -40,6 +40,7 @@ __all__ = [
     "xy_to_CCT",
     "SpectralImageReader",
     "read_spectral_image",
+    "rows_per_strip",
     "spectral_image_to_XYZ",
 ]
 
@@ -401,7 +402,8 @@ et al. 2021 layout that ``specshade render --spectral-exr`` writes). Opening rea
 (a spectral OpenEXR file is decoded whole, once).
 
 Attributes: width, height, bands (ints), wavelengths (float64 (bands,), nm, increasing),
-description (e.g. "ENVI bsq float32"), path. read_rows(y0, y1) returns rows y0 <= y < y1 as
+description (e.g. "ENVI bsq float32"), path, rows_per_strip (the rows of a block of about
+16 MB of float32 values: see :func:`rows_per_strip`). read_rows(y0, y1) returns rows y0 <= y < y1 as
 float32 (y1 - y0, width, bands), converted from the file's type without the GIL; it may be
 called from several threads (one read at a time per reader). Errors (a malformed header, a
 truncated data file, NaN or infinite values) raise ValueError or RuntimeError naming the file.
@@ -411,6 +413,20 @@ Example
 >>> reader = specshade.SpectralImageReader("cube.hdr")
 >>> top = reader.read_rows(0, 16)                 # (16, width, bands)
 """
+
+def rows_per_strip(width, height, bands):
+    """The rows of a block of about 4 Mi values (16 MB of float32) of an image.
+
+    rows_per_strip(width, height, bands): at least 1, at most height. The block in which
+    ``specshade image``, :func:`spectral_image_to_XYZ` and ``specshade.dask`` (its default chunks)
+    read and convert a cube: memory stays small whatever the cube's size.
+
+    Example
+    -------
+    >>> specshade.rows_per_strip(1024, 1024, 31)
+    132
+    """
+    return _specshade.rows_per_strip(width, height, bands)
 
 
 def read_spectral_image(path):
@@ -449,7 +465,7 @@ def spectral_image_to_XYZ(path, illuminant="D65", observer="cie1931-2", method="
 
     reader = SpectralImageReader(path)
     if rows_per_block is None:
-        rows_per_block = max(1, (4 << 20) // max(1, reader.width * reader.bands))
+        rows_per_block = reader.rows_per_strip
     if rows_per_block < 1:
         raise ValueError(f"rows_per_block: expected at least 1, got {rows_per_block}")
     XYZ = _np.empty((reader.height, reader.width, 3), dtype=_np.float64)

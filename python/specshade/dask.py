@@ -385,8 +385,7 @@ def _chunks_for(chunks, shape, where):
     float32 spectra, as specshade image reads)."""
     leading = tuple(shape[:-1])
     if chunks is None:
-        rows = max(1, min(leading[0], (4 << 20) // max(1, leading[1] * shape[-1])))
-        return (rows, leading[1])
+        return (specshade.rows_per_strip(leading[1], leading[0], shape[-1]), leading[1])
     chunks = tuple(int(c) for c in chunks)
     if len(chunks) != len(leading) or any(c < 1 for c in chunks):
         raise ValueError(f"{where}: --chunk needs {len(leading)} positive sizes (one per axis before the bands, "

@@ -32,6 +32,7 @@ class SpectralImageReader {
   std::size_t width() const { return source_->width(); }
   std::size_t height() const { return source_->height(); }
   std::size_t bands() const { return source_->band_count(); }
+  std::size_t rows_per_strip() const { return specshade::rows_per_strip(*source_); }
   const std::string& path() const { return path_; }
   std::string description() const { return source_->description(); }
   py::array_t<double> wavelengths() const {
@@ -73,6 +74,8 @@ void bind_spectral_images(py::module_& m) {
       .def_property_readonly("path", &SpectralImageReader::path)
       .def_property_readonly("description", &SpectralImageReader::description)
       .def_property_readonly("wavelengths", &SpectralImageReader::wavelengths)
+      .def_property_readonly("rows_per_strip", &SpectralImageReader::rows_per_strip,
+                             "Rows of a block of about 4 Mi values (16 MB of float32), as specshade image reads")
       .def("read_rows", &SpectralImageReader::read_rows, py::arg("y0"), py::arg("y1"));
   m.def(
       "read_spectral_image",
@@ -81,6 +84,12 @@ void bind_spectral_images(py::module_& m) {
         return py::make_tuple(reader.wavelengths(), reader.read_rows(0, reader.height()));
       },
       py::arg("path"));
+  m.def(
+      "rows_per_strip",
+      [](std::size_t width, std::size_t height, std::size_t bands) { return specshade::rows_per_strip(width, height, bands); },
+      py::arg("width"), py::arg("height"), py::arg("bands"),
+      "Rows of a block of about 4 Mi values (16 MB of float32) of an image of width x height pixels and `bands` "
+      "values a pixel: at least 1, at most height. The block specshade image and spectral_image_to_XYZ read.");
 }
 
 }  // namespace specshade::python

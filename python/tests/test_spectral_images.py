@@ -64,6 +64,13 @@ def test_reader_reads_rows_and_describes_the_file(tmp_path, chart):
     assert reader.read_rows(2, 2).shape == (0, 18, 36)
     with pytest.raises(ValueError, match="expected 0 <= y0 <= y1 <= 8"):
         reader.read_rows(4, 9)
+    assert reader.rows_per_strip == 8  # 18 x 36 values a row: the whole image is one block
+
+
+def test_rows_per_strip_is_about_4_mi_values():
+    assert specshade.rows_per_strip(1024, 1024, 31) == (4 << 20) // (1024 * 31)
+    assert specshade.rows_per_strip(1024, 50, 31) == 50        # at most the image
+    assert specshade.rows_per_strip(1 << 20, 10, 81) == 1      # at least one row
 
 
 def test_image_XYZ_equals_the_XYZ_of_its_values(tmp_path, chart):

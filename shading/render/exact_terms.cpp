@@ -68,6 +68,7 @@ ExactTerms::ExactTerms(const Scene& scene, const PreparedScene& p, const RenderP
         ++tables_;
         evaluations_ += static_cast<std::size_t>(x.fresnel.evaluations());
         largest_table_ = std::max(largest_table_, x.fresnel.intervals());
+        largest_dense_table_ = std::max(largest_dense_table_, x.fresnel.dense_intervals());
       }
       t.objects[i] = std::move(x);
     }

@@ -48,11 +48,12 @@ class ExactTerms {
   std::size_t table_count() const { return tables_; }  // one per metal and filter set
   std::size_t table_evaluations() const { return evaluations_; }
   int largest_table() const { return largest_table_; }  // intervals of the largest table
+  int largest_dense_table() const { return largest_dense_table_; }  // intervals of its dense lookups
 
  private:
   std::vector<ExactMaskTerms> masks_;
   std::size_t tables_ = 0, evaluations_ = 0;
-  int largest_table_ = 0;
+  int largest_table_ = 0, largest_dense_table_ = 0;
 };
 
 // The Fresnel-weighted light F(λ, θ) I_e(λ) of a metal on the grid (the spectral path's

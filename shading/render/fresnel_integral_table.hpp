@@ -6,12 +6,18 @@
 // evaluation per wavelength (the exact path). W_k is light k, times the transmission
 // of any filter in front.
 //
-// Nodes are uniform in u = √c (denser towards grazing incidence, where eq. (19) for a
-// large index has its narrow Brewster-like dip); values between nodes by 4-point Lagrange
-// (cubic) interpolation in u. The table doubles its intervals until, at every interval
-// midpoint and for every k, the interpolation error is at most relative_tolerance × Y_k(c_mid)
-// in each channel (Y_k the luminance of the exact G_k, floored at 1e-12 of its largest node
-// luminance).
+// Two tables, the second made from the first:
+// - nodes uniform in u = √c (denser towards grazing incidence, where eq. (19) for a large
+//   index has its narrow Brewster-like dip), values between nodes by 4-point Lagrange (cubic)
+//   interpolation in u. It doubles its intervals until, at every interval midpoint and for
+//   every k, the interpolation error is at most half the relative tolerance × Y_k(c_mid) (Y_k
+//   the luminance of the exact G_k, floored at 1e-12 of its largest node luminance). Each
+//   doubling costs exact() at the new nodes: spectral Fresnel integrals.
+// - for the lookups, a dense table uniform in c with linear interpolation, sampled from the
+//   cubic one (no further calls of exact()) and doubled until its midpoints are within the
+//   other half of the tolerance of the cubic values. A lookup is then one index, one weight
+//   and three multiply-adds (no square root, no cubic weights). If 2^13 intervals are not
+//   enough (a very narrow dip), the lookups use the cubic table.
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -36,11 +42,23 @@ class FresnelIntegralTable {
   // tolerance that is not positive and finite or an empty result.
   static FresnelIntegralTable build(const std::function<Values(double cos_theta)>& exact, double relative_tolerance,
                                     int max_intervals = 1 << 14);
+  static constexpr int kMaxDenseIntervals = 1 << 13;
 
   // G_k(c), c clamped to [0, 1] (NaN counts as 0, grazing). The per-pixel cost of the exact
-  // path for a metal: one square root, four weights and 12 multiply-adds over 96 contiguous
-  // bytes; inline, in the shading loop.
+  // path for a metal; inline, in the shading loop.
   RGB operator()(double cos_theta, Eigen::Index k = 0) const {
+    if (dense_intervals_ > 0) {
+      const double s = clamp_cosine(cos_theta) * dense_intervals_;
+      const int i = std::min(static_cast<int>(s), dense_intervals_ - 1);
+      const double* g = dense_.data() + (static_cast<std::size_t>(k) * static_cast<std::size_t>(dense_intervals_) +
+                                         static_cast<std::size_t>(i)) * 6;
+      return Eigen::Map<const Eigen::Array3d>(g) + (s - i) * Eigen::Map<const Eigen::Array3d>(g + 3);
+    }
+    return cubic(cos_theta, k);
+  }
+
+  // The same from the cubic table alone.
+  RGB cubic(double cos_theta, Eigen::Index k = 0) const {
     const Stencil st = stencil(intervals_, std::sqrt(clamp_cosine(cos_theta)));
     const double* g = nodes_.data() + (static_cast<std::size_t>(k) * static_cast<std::size_t>(intervals_ + 1) + st.first) * 3;
     RGB v = st.w[0] * Eigen::Map<const Eigen::Array3d>(g);
@@ -81,9 +99,11 @@ class FresnelIntegralTable {
   }
 
   Eigen::Index outputs() const { return outputs_; }
-  int intervals() const { return intervals_; }
+  int intervals() const { return intervals_; }              // of the cubic table, in u
+  int dense_intervals() const { return dense_intervals_; }  // of the dense table in c; 0: none
   int evaluations() const { return evaluations_; }  // calls of exact() while building
-  // The largest midpoint error divided by its luminance floor, from the last check.
+  // The largest midpoint error divided by its luminance floor, from the last checks: the cubic
+  // table's against exact(), plus the dense table's against the cubic one when it is used.
   double achieved_relative_error() const { return achieved_relative_error_; }
 
  private:
@@ -94,6 +114,10 @@ class FresnelIntegralTable {
   // G_k at u_i = i / intervals, i = 0 .. intervals, output by output: G_k(u_i) channel c at
   // (k (intervals + 1) + i) 3 + c, so that one lookup reads 4 consecutive nodes of one output.
   std::vector<double> nodes_;
+  int dense_intervals_ = 0;
+  // Per output k and interval i of the dense table (c_i = i / dense_intervals): G_k(c_i) and
+  // G_k(c_i+1) − G_k(c_i), six doubles at (k dense_intervals + i) 6: one lookup reads 48 bytes.
+  std::vector<double> dense_;
 };
 
 }  // namespace specshade

@@ -168,6 +168,7 @@ Render render_on(const RenderContext& c, const ExactPath& path) {
   out.fresnel_tables = exact.table_count();
   out.fresnel_table_evaluations = exact.table_evaluations();
   out.largest_fresnel_table = exact.largest_table();
+  out.largest_dense_fresnel_table = exact.largest_dense_table();
   shade_pixels(c, ExactPixels{p, c.plan, exact}, out);
   return out;
 }

@@ -47,6 +47,7 @@ struct Render {
   std::size_t fresnel_tables = 0;  // exact path: tables built
   std::size_t fresnel_table_evaluations = 0;  // exact path: spectral Fresnel integrals made for them
   int largest_fresnel_table = 0;   // exact path: intervals of the largest table
+  int largest_dense_fresnel_table = 0;  // exact path: intervals of the largest dense lookup table
 };
 
 // Throws InvalidArgument for a scene the renderer cannot evaluate (a light or ambient of zero
