@@ -95,6 +95,28 @@ TEST(ExactPath, EqualsSpectralWithoutFresnelTables) {
   }
 }
 
+// Rows go to whichever thread asks next (parallel_rows.hpp): the pixels must not depend on
+// which thread computed them, nor on how many there were.
+TEST(ExactPath, EveryPathGivesTheSamePixelsOnAnyNumberOfThreads) {
+  for (const std::string name :
+       {"paper_metals_under_D65_and_A.json", "paper_translucency_under_F11.json", "paper_colours_under_A.json"}) {
+    const Scene scene = paper_scene(name, 96, 60);
+    for (const RenderPath& path : {RenderPath{SpectralPath{}}, RenderPath{RGBPath{}}, RenderPath{ExactPath{}},
+                                   RenderPath{SpectralPath{HeroSampling{4, 1}}}}) {
+      const Render one = render(scene, {path, 1});
+      for (int threads : {2, 5}) {
+        const Render many = render(scene, {path, threads});
+        EXPECT_EQ(many.coverage, one.coverage) << name << " " << to_string(path) << " on " << threads;
+        EXPECT_EQ(many.front_object, one.front_object) << name << " " << to_string(path) << " on " << threads;
+        bool same = true;
+        for (int y = 0; y < scene.height; ++y)
+          for (int x = 0; x < scene.width; ++x) same = same && (many.cie_rgb.at(x, y) == one.cie_rgb.at(x, y)).all();
+        EXPECT_TRUE(same) << name << " " << to_string(path) << " on " << threads;
+      }
+    }
+  }
+}
+
 // The table's own bound: at random angles the interpolation error stays within a small
 // multiple of the tolerance it was built for (the check is at interval midpoints).
 TEST(FresnelIntegralTable, InterpolationErrorAtRandomAngles) {

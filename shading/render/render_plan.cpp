@@ -122,12 +122,12 @@ RenderPlan plan_render(const Scene& scene, int threads) {
   std::vector<Eigen::Vector3d> directions;
   for (const Light& l : scene.lights) directions.push_back(l.direction.normalized());
   std::vector<std::optional<RowsTally>> tallies(static_cast<std::size_t>(thread_count(threads)));
-  run_on_threads(threads, [&](int first_row, int step) {
+  run_on_rows(threads, scene.height, [&](int thread, RowQueue& rows) {
     // Built on its own thread (its memory apart from the other threads': no false sharing),
     // handed over when done.
     RowsTally tally(scene.objects.size(), scene.lights.size());
-    for (int y = first_row; y < scene.height; y += step) tally.add_row(scene, plan.filter_bit, directions, y);
-    tallies[static_cast<std::size_t>(first_row)].emplace(std::move(tally));
+    for (int y; rows.next(y);) tally.add_row(scene, plan.filter_bit, directions, y);
+    tallies[static_cast<std::size_t>(thread)].emplace(std::move(tally));
   });
   RowsTally& all = *tallies.front();
   for (std::size_t t = 1; t < tallies.size(); ++t) all.merge(*tallies[t]);

@@ -126,11 +126,11 @@ void shade_pixels(const RenderContext& c, const Pixels& pixels, Render& out) {
   const auto pixels_start = Clock::now();
   const Scene& scene = c.scene;
   std::vector<double> cpu_seconds(static_cast<std::size_t>(thread_count(c.threads)), 0.0);
-  run_on_threads(c.threads, [&](int first_row, int step) {
+  run_on_rows(c.threads, scene.height, [&](int thread, RowQueue& rows) {
     const double cpu_start = thread_cpu_seconds();
     std::vector<Hit> hits;
     typename Pixels::Scratch scratch = pixels.scratch();
-    for (int y = first_row; y < scene.height; y += step) {
+    for (int y; rows.next(y);) {
       for (int x = 0; x < scene.width; ++x) {
         const Eigen::Vector2d centre = pixel_centre(scene, x, y);
         hits_along(scene, centre.x(), centre.y(), hits);
@@ -142,7 +142,7 @@ void shade_pixels(const RenderContext& c, const Pixels& pixels, Render& out) {
         out.front_object[index] = hits.empty() ? -1 : hits.front().object;
       }
     }
-    cpu_seconds[static_cast<std::size_t>(first_row)] = thread_cpu_seconds() - cpu_start;
+    cpu_seconds[static_cast<std::size_t>(thread)] = thread_cpu_seconds() - cpu_start;
   });
   out.pixel_seconds = seconds_since(pixels_start);
   for (const double s : cpu_seconds) out.pixel_cpu_seconds += s;
