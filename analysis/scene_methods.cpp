@@ -4,10 +4,11 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
-#include <numbers>
 #include <functional>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <thread>
 #include <utility>
@@ -42,11 +43,14 @@ struct SceneMethod {
   }
 };
 
-// Timings of several methods on one scene, measured interleaved: round r renders every
+// Timings of several methods on one scene, measured interleaved: round r measures every
 // method once, in turn (A B C … A B C …), so that a change in the machine's load over the
-// rounds reaches every method alike instead of whichever ran at that moment. Per method, over
-// the rounds: the spread of the shading time per pixel and of the set-up time (planning,
-// sampling spectra, integrating, tabulating: once per scene, whatever its size), apart.
+// rounds reaches every method alike instead of whichever ran at that moment. A method's
+// measurement in a round renders it again until min_round_seconds have passed (at least once)
+// and keeps the means: a fast render is a few milliseconds, which one scheduling delay of a
+// thread can stretch by half. Per method, over the rounds: the spread of the shading time per
+// pixel and of the set-up time (planning, sampling spectra, integrating, tabulating: once per
+// scene, whatever its size), apart.
 struct Timed {
   Render render;  // the last of the runs
   TimingSpread shading_ns_per_pixel;      // wall time
@@ -57,15 +61,25 @@ struct Timed {
 };
 
 std::vector<Timed> timed_interleaved(const std::vector<std::function<Render(const Scene&)>>& runs, const Scene& scene,
-                                     std::size_t rounds) {
+                                     std::size_t rounds, double min_round_seconds) {
+  using Clock = std::chrono::steady_clock;
   std::vector<std::vector<double>> shading(runs.size()), cpu(runs.size()), setups(runs.size());
   std::vector<std::optional<Render>> last(runs.size());
   for (std::size_t r = 0; r < std::max<std::size_t>(rounds, 1); ++r)
     for (std::size_t m = 0; m < runs.size(); ++m) {
-      last[m].emplace(runs[m](scene));
-      shading[m].push_back(last[m]->pixel_seconds);
-      cpu[m].push_back(last[m]->pixel_cpu_seconds);
-      setups[m].push_back(last[m]->setup_seconds * 1e9);
+      const auto start = Clock::now();
+      double shading_sum = 0, cpu_sum = 0, setup_sum = 0;
+      int renders = 0;
+      do {
+        last[m].emplace(runs[m](scene));
+        shading_sum += last[m]->pixel_seconds;
+        cpu_sum += last[m]->pixel_cpu_seconds;
+        setup_sum += last[m]->setup_seconds;
+        ++renders;
+      } while (std::chrono::duration<double>(Clock::now() - start).count() < min_round_seconds);
+      shading[m].push_back(shading_sum / renders);
+      cpu[m].push_back(cpu_sum / renders);
+      setups[m].push_back(setup_sum / renders * 1e9);
     }
   const double ns_per_second_pixel = 1e9 / (static_cast<double>(scene.width) * scene.height);
   const auto per_pixel = [&](const std::vector<double>& seconds) {
@@ -149,7 +163,7 @@ std::vector<MethodRow> evaluate_scene_methods(const Scene& scene_in, const Scene
   const std::vector<SceneMethod> methods = scene_methods(scene, settings);
   std::vector<std::function<Render(const Scene&)>> runs;
   for (const SceneMethod& m : methods) runs.emplace_back([&m](const Scene& sc) { return m.run(sc); });
-  const std::vector<Timed> times = timed_interleaved(runs, scene, settings.timing_runs);
+  const std::vector<Timed> times = timed_interleaved(runs, scene, settings.timing_runs, settings.min_round_seconds);
   std::vector<MethodRow> rows;
   for (std::size_t i = 0; i < methods.size(); ++i) {
     const SceneMethod& m = methods[i];
@@ -186,7 +200,7 @@ FigurePathRow evaluate_figure_paths(const PaperFigure& figure, const SceneMethod
         {[&](const Scene& sc) { return brute_force(sc, 1.0, settings); },
          [&](const Scene& sc) { return render(sc, options(RGBPath{}, settings)); },
          [&](const Scene& sc) { return render(sc, options(ExactPath{settings.exact_tolerance}, settings)); }},
-        scene, rounds);
+        scene, rounds, settings.min_round_seconds);
     const Timed &reference = t[0], &rgb = t[1], &exact = t[2];
     row.pixels += static_cast<std::size_t>(pixels);
     brute_ns += reference.shading_ns_per_pixel.median * pixels;
@@ -260,7 +274,7 @@ Scaling evaluate_scaling(const SceneMethodSettings& settings, int width, int hei
         {[&](const Scene& sc) { return render(sc, options(RGBPath{RGBLights::Actual}, at)); },
          [&](const Scene& sc) { return render(sc, options(ExactPath{settings.exact_tolerance}, at)); },
          [&](const Scene&) { return render(five_nm, options(SpectralPath{}, at)); }},
-        scene, settings.timing_runs);
+        scene, settings.timing_runs, settings.min_round_seconds);
     const std::array<const char*, 3> names = {"rgb (actual lights)", "exact", "spectral 5 nm"};
     std::vector<double> exact_over_rgb, cpu_exact_over_rgb;
     for (std::size_t r = 0; r < t[0].shading_seconds.size(); ++r) {

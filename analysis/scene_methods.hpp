@@ -1,11 +1,12 @@
 #pragma once
 // Run time against error of the evaluation paths and spectral sampling methods on a scene
 // against the brute force at 1 nm (the spectral path on 1 nm over the scene's
-// range). Each method renders the whole image; its time per pixel is the median over
-// repeated renders of (set-up + shading) / pixels, with the renderer's threads, the methods
-// measured interleaved (round r renders each once, in turn) and the spread over the rounds
-// kept beside the median (MethodRow::ns_min, ns_max); ΔE00 over the covered pixels (CIELAB
-// relative to the display white E, as `specshade compare`).
+// range). Each method renders the whole image; its time per pixel is the median over rounds
+// of the shading time / pixels (the set-up apart), with the renderer's threads, the methods
+// measured interleaved (round r measures each in turn, renders repeated for at least
+// SceneMethodSettings::min_round_seconds) and the spread over the rounds kept beside the
+// median (MethodRow::ns_min, ns_max); ΔE00 over the covered pixels (CIELAB relative to the
+// display white E, as `specshade compare`).
 //
 // Methods: RGB shortcut with white lights (the paper's assumption) and with every light's own
 // spectrum; brute force 1, 5, 10, 20 nm; ASTM E2022 weights of illuminant E at 10 and 20 nm
@@ -28,7 +29,10 @@ namespace specshade {
 struct SceneMethodSettings {
   int width = 0;   // the scene is rendered at this size (its camera kept); 0: its own
   int height = 0;
-  std::size_t timing_runs = 5;  // median of this many renders per method (>= 1)
+  std::size_t timing_runs = 5;  // median of this many rounds per method (>= 1)
+  // A method's measurement in a round: renders repeated until this much wall time has passed
+  // (at least one render), their mean shading and set-up times kept.
+  double min_round_seconds = 0.05;
   double exact_tolerance = 1e-3;
   std::uint64_t hero_seed = 2014;
   int threads = 0;  // 0: all cores

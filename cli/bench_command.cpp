@@ -23,6 +23,7 @@
 #include "analysis/colorchecker_methods.hpp"
 #include "report/html_report.hpp"
 #include "analysis/paper_figures.hpp"
+#include "shading/render/parallel_rows.hpp"
 #include "shading/scene/scene_json.hpp"
 #include "analysis/scene_methods.hpp"
 #include "report/svg_plot.hpp"
@@ -42,14 +43,17 @@ struct BenchOptions {
   std::vector<std::string> sections{"batch", "colorchecker", "figures", "scenes"};
   int width = 0, height = 0, figure_tile = 160;
   std::size_t repeats = 5;
+  double min_round_seconds = SceneMethodSettings{}.min_round_seconds;
   int threads = 0;
   bool quick = false;
 };
 
 // --quick: a first look in seconds — one timed run per method, small renders.
-void apply_quick(BenchOptions& o, bool width_given, bool height_given, bool tile_given, bool repeats_given) {
+void apply_quick(BenchOptions& o, bool width_given, bool height_given, bool tile_given, bool repeats_given,
+                 bool round_time_given) {
   if (!o.quick) return;
   if (!repeats_given) o.repeats = 1;
+  if (!round_time_given) o.min_round_seconds = 0;
   if (!tile_given) o.figure_tile = 48;
   if (!width_given) o.width = 96;
   if (!height_given) o.height = 60;
@@ -231,15 +235,22 @@ Command add_bench_command(CLI::App& app) {
   auto* tile = sub->add_option("--figure-tile", o->figure_tile, "Figures: tile size in pixels")
                    ->check(CLI::Range(8, 1024))
                    ->capture_default_str();
-  auto* repeats = sub->add_option("--repeats", o->repeats, "Timed renders per method (the median is reported)")
+  auto* repeats = sub->add_option("--repeats", o->repeats, "Timed rounds per method (the median is reported)")
                       ->check(CLI::Range(1, 1000))
                       ->capture_default_str();
+  auto* round_time =
+      sub->add_option("--min-round-time", o->min_round_seconds,
+                      "Scenes, figures, scaling: seconds of renders per method in a round (at least one render; the mean "
+                      "is that round's time)")
+          ->check(CLI::Range(0.0, 60.0))
+          ->capture_default_str();
   sub->add_option("--threads", o->threads, "Render threads (0: all cores)")->check(CLI::Range(0, 256))->capture_default_str();
   sub->add_flag("--quick", o->quick,
-                "A first look: 1 repeat (batch: median of 3), scenes at 96 x 60, figure tiles of 48 px (options given "
-                "explicitly still apply)");
-  return {sub, [o, width, height, tile, repeats](std::ostream& out, std::ostream& err) {
-            apply_quick(*o, width->count() > 0, height->count() > 0, tile->count() > 0, repeats->count() > 0);
+                "A first look: 1 repeat (batch: median of 3), one render a round, scenes at 96 x 60, figure tiles of 48 "
+                "px (options given explicitly still apply)");
+  return {sub, [o, width, height, tile, repeats, round_time](std::ostream& out, std::ostream& err) {
+            apply_quick(*o, width->count() > 0, height->count() > 0, tile->count() > 0, repeats->count() > 0,
+                        round_time->count() > 0);
             if ((o->width > 0 && o->width < 8) || (o->height > 0 && o->height < 8))
               throw InvalidArgument("--width/--height: at least 8 pixels (or 0 for the scene's own size)");
             const auto bench_start = std::chrono::steady_clock::now();
@@ -255,9 +266,13 @@ Command add_bench_command(CLI::App& app) {
             settings.width = o->width;
             settings.height = o->height;
             settings.timing_runs = o->repeats;
+            settings.min_round_seconds = o->min_round_seconds;
             settings.threads = o->threads;
 
             nlohmann::json j;
+            j["settings"] = {{"repeats", o->repeats},
+                             {"min_round_seconds", o->min_round_seconds},
+                             {"threads", thread_count(o->threads)}};
             HtmlReport report("specshade bench: run time against error");
             report.add_paragraph("Every method's time (median of repeated runs in this process, with the fastest and "
                                  "slowest run beside it; scene methods measured interleaved, one render of each in turn "
@@ -388,7 +403,8 @@ Command add_bench_command(CLI::App& app) {
               const Scaling scaling = evaluate_scaling(settings, w, h);
               out << "\n## Scaling: Au + Cu spheres, eq. (12), conductor Fresnel (shading ns per pixel, median and min-max "
                      "of "
-                  << settings.timing_runs << " interleaved rounds; set-up apart; exact/rgb: the ratio within each round)\n";
+                  << settings.timing_runs << " interleaved rounds of at least " << settings.min_round_seconds
+                  << " s; set-up apart; exact/rgb: the ratio within each round)\n";
               out << fmt::format("{:<22} {:>7} {:>7} {:>11} {:>10} {:>21} {:>10} {:>10} {:>21} {:>21}\n", "path", "threads",
                                  "lights", "size", "ns/px", "min-max", "CPU ns/px", "setup ms", "exact/rgb wall",
                                  "exact/rgb CPU");

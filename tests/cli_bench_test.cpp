@@ -61,13 +61,17 @@ TEST_F(CliBench, QuickRunReportsProgress) {
 TEST_F(CliBench, ScalingWithLightsAndImageSize) {
   std::string out, err;
   ASSERT_EQ(run_bench_cli({"bench", "--sections", "scaling", "--width", "32", "--height", "20", "--repeats", "1",
-                           "--threads", "2", "--json", path("scaling.json"), "--report", path("scaling_report")},
+                           "--min-round-time", "0", "--threads", "2", "--json", path("scaling.json"), "--report",
+                           path("scaling_report")},
                           &out, &err),
             0)
       << err;
   std::ifstream in(path("scaling.json"));
   const nlohmann::json j = nlohmann::json::parse(in);
   ASSERT_EQ(j["scaling"].size(), 36u);  // 3 paths × 4 light counts × 2 thread counts, then 3 × 4 sizes
+  EXPECT_EQ(j["settings"]["min_round_seconds"].get<double>(), 0.0);
+  EXPECT_EQ(j["settings"]["repeats"].get<int>(), 1);
+  EXPECT_EQ(j["settings"]["threads"].get<int>(), 2);
   const std::vector<std::size_t> lights{1, 1, 1, 2, 2, 2, 4, 4, 4, 8, 8, 8};
   for (std::size_t i = 0; i < 24; ++i) {
     EXPECT_EQ(j["scaling"][i]["lights"].get<std::size_t>(), lights[i % 12]) << i;
@@ -97,7 +101,8 @@ TEST_F(CliBench, ScalingWithLightsAndImageSize) {
 TEST_F(CliBench, ScenesAndFiguresTablesWithPicks) {
   std::string out, err;
   ASSERT_EQ(run_bench_cli({"bench", "--sections", "scenes,figures", "--scene", scene_file("paper_metals_under_D65_and_A.json"),
-                           "--width", "48", "--height", "30", "--figure-tile", "16", "--repeats", "1", "--tolerance",
+                           "--width", "48", "--height", "30", "--figure-tile", "16", "--repeats", "1",
+                           "--min-round-time", "0", "--tolerance",
                            "0.001", "--tolerance", "0.1", "--json", path("bench.json"), "--report", path("report")},
                           &out, &err),
             0)
@@ -173,6 +178,7 @@ TEST_F(CliBench, BadSceneFailsBeforeTimingAndWritesNothing) {
   EXPECT_EQ(out.find("Batch"), std::string::npos);  // failed before anything was timed
   EXPECT_EQ(run_bench_cli({"bench", "--sections", "nonsense"}, &out, &err), 2);
   EXPECT_EQ(run_bench_cli({"bench", "--repeats", "0"}, &out, &err), 2);
+  EXPECT_EQ(run_bench_cli({"bench", "--min-round-time", "-1"}, &out, &err), 2);
 }
 
 TEST_F(CliBench, RenderExactAutoAndExplain) {
