@@ -4,6 +4,7 @@
 
 #include <charconv>
 
+#include "spectral/ascii_case.hpp"
 #include "spectral/cmfs.hpp"
 #include "spectral/colour/chromatic_adaptation.hpp"
 #include "spectral/errors.hpp"
@@ -88,9 +89,7 @@ ColourSettings colour_settings(const ColourOptions& o) {
   const auto [start, end] = parse_range(o.range);
   settings.shape = SpectralShape{start, end, o.interval_nm};
   settings.shape.validate();
-  settings.space = o.space;
-  std::transform(settings.space.begin(), settings.space.end(), settings.space.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  settings.space = ascii_lower(o.space);
   settings.adaptation = parse_chromatic_adaptation(o.adaptation);
   settings.emissive = o.emissive;
   return settings;

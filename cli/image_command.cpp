@@ -30,7 +30,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cctype>
 #include <array>
 #include <chrono>
 #include <future>
@@ -46,6 +45,7 @@
 #include "image/exr_io.hpp"
 #include "image/png_io.hpp"
 #include "image/spectral_image_source.hpp"
+#include "spectral/ascii_case.hpp"
 #include "spectral/colour/chromatic_adaptation.hpp"
 #include "spectral/colour/colour_models.hpp"
 #include "spectral/errors.hpp"
@@ -66,16 +66,10 @@ struct ImageCommandOptions {
   bool quiet = false;
 };
 
-std::string image_lower_extension(const std::string& path) {
-  std::string e = std::filesystem::path(path).extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return e;
-}
-
 CLI::Validator image_file_named(const std::string& extension) {
   return CLI::Validator(
       [extension](std::string& path) -> std::string {
-        if (std::filesystem::is_directory(path) || image_lower_extension(path) == extension) return {};
+        if (std::filesystem::is_directory(path) || lower_case_extension(path) == extension) return {};
         return "expected a file name like OUT" + extension + ", got " + path;
       },
       "");

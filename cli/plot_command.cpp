@@ -7,7 +7,6 @@
 // one image, a .png the same image rasterised (report/svg_raster.hpp) at twice its size; an
 // .html page holds them and a table of x, y, u', v' (and CCT, Duv of lights).
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
@@ -23,6 +22,7 @@
 #include "report/spectra_plot.hpp"
 #include "report/svg_raster.hpp"
 #include "report/svg_plot.hpp"
+#include "spectral/ascii_case.hpp"
 #include "spectral/colour/cct.hpp"
 #include "spectral/colour/colour_models.hpp"
 #include "spectral/errors.hpp"
@@ -40,17 +40,11 @@ struct PlotCommandOptions {
   bool emissive = false;
 };
 
-std::string plot_extension(const std::string& path) {
-  std::string e = std::filesystem::path(path).extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return e;
-}
-
 CLI::Validator plot_output_name() {
   return CLI::Validator(
       [](std::string& path) -> std::string {
         if (std::filesystem::is_directory(path)) return {};  // refused by check_output_file, with its message
-        const std::string e = plot_extension(path);
+        const std::string e = lower_case_extension(path);
         if (e == ".svg" || e == ".html" || e == ".htm" || e == ".png") return {};
         return "expected OUT.svg, OUT.png or OUT.html, got " + path;
       },
@@ -137,7 +131,7 @@ Command add_plot_command(CLI::App& app) {
             style.white = white;
             for (ChromaticityDiagram d : diagrams) panels.push_back(svg_chromaticity_diagram(points, d, style));
 
-            const std::string extension = plot_extension(o->output);
+            const std::string extension = lower_case_extension(o->output);
             const std::string image = panels.size() == 1 ? panels.front() : svg_grid(panels, 2);
             if (extension == ".svg") {
               write_file_atomically(o->output, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" + image);

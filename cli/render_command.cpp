@@ -1,8 +1,6 @@
 // `specshade render SCENE --path spectral|rgb|exact|auto [-o OUT.exr|OUT.png] [--png OUT.png]
 // [--display ...] [--explain] [--tolerance DE00]`: one scene, one path. -o writes linear
 // OpenEXR or, named .png, the displayed image; at least one of -o and --png is needed.
-#include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <memory>
@@ -18,6 +16,7 @@
 #include "image/png_io.hpp"
 #include "shading/render/render_plan.hpp"
 #include "shading/scene/scene_json.hpp"
+#include "spectral/ascii_case.hpp"
 #include "spectral/errors.hpp"
 
 namespace specshade::cli {
@@ -36,12 +35,6 @@ struct RenderCommandOptions {
   double tolerance = 1e-3;
 };
 
-std::string lower_extension(const std::string& path) {
-  std::string e = std::filesystem::path(path).extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return e;
-}
-
 // An output name must end in one of `extensions` (any case), so that an EXR is never written
 // under a .png name; an existing directory passes here and is refused by check_output_file
 // with its own message.
@@ -49,7 +42,7 @@ CLI::Validator named_like(std::vector<std::string> extensions, const std::string
   return CLI::Validator(
       [extensions, expected](std::string& path) -> std::string {
         if (std::filesystem::is_directory(path)) return {};
-        const std::string e = lower_extension(path);
+        const std::string e = lower_case_extension(path);
         for (const std::string& allowed : extensions)
           if (e == allowed) return {};
         return "expected a file name like " + expected + ", got " + path;
@@ -98,7 +91,7 @@ Command add_render_command(CLI::App& app) {
             auto* spectral = std::get_if<SpectralPath>(&options.path);
             if (!o->spectral_exr.empty() && !spectral) throw InvalidArgument("--spectral-exr needs --path spectral");
             if (spectral) spectral->keep_spectrum = !o->spectral_exr.empty();
-            const bool output_is_png = !o->output.empty() && lower_extension(o->output) == ".png";
+            const bool output_is_png = !o->output.empty() && lower_case_extension(o->output) == ".png";
             const DisplaySettings display = display_settings(o->display, scene.levels);
             if (!o->output.empty()) check_output_file("-o", o->output);
             if (!o->png.empty()) check_output_file("--png", o->png);

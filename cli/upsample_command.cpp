@@ -5,8 +5,6 @@
 // and writes it as its data file (spectral/upsampling/jakob2019_table_file.hpp).
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <fstream>
 #include <iostream>
@@ -17,6 +15,7 @@
 #include "cli/commands.hpp"
 #include "cli/csv_output.hpp"
 #include "cli/output_paths.hpp"
+#include "spectral/ascii_case.hpp"
 #include "spectral/errors.hpp"
 #include "spectral/io/delimited_text.hpp"
 #include "spectral/io/text_input.hpp"
@@ -132,16 +131,10 @@ UpsampleInputs upsample_inputs(const UpsampleOptions& o) {
   return inputs;
 }
 
-std::string lower_case(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
-}
-
 // --write-jakob-table SPACE OUT: the table fitted here (not the shipped one), as its data file.
 void write_jakob_table(const std::string& space_name, const std::string& path, std::ostream& err) {
   check_output_file("--write-jakob-table", path);
-  const UpsamplingSpace& space = upsampling_space(lower_case(space_name));
+  const UpsamplingSpace& space = upsampling_space(ascii_lower(space_name));
   const auto start = std::chrono::steady_clock::now();
   const Jakob2019Table table(space, Jakob2019Options{});
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -207,7 +200,7 @@ Command add_upsample_command(CLI::App& app) {
             if (!o->output.empty() && !is_standard_output(o->output)) check_output_file("--output", o->output);
             const UpsampleInputs inputs = upsample_inputs(*o);
             const UpsamplingMethod method = parse_upsampling_method(o->method);
-            const std::string space = lower_case(o->space);
+            const std::string space = ascii_lower(o->space);
             const MultiSpectralDistributions spectra = rgb_to_spectra(inputs.rgb, space, method, inputs.names);
             const SpectralShape shape{kUpsamplingShape.start_nm, kUpsamplingShape.end_nm, o->interval_nm};
             write_text_output(o->output, upsample_csv(spectra, shape.wavelengths_nm()), out);

@@ -3,24 +3,18 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 
 #include "image/exr_io.hpp"
 #include "image/image.hpp"
+#include "spectral/ascii_case.hpp"
 #include "spectral/errors.hpp"
 #include "spectral/io/envi_reader.hpp"
 
 namespace specshade {
 
 namespace {
-
-std::string lower_extension(const std::string& path) {
-  std::string e = std::filesystem::path(path).extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return e;
-}
 
 void check_increasing(const std::vector<double>& wavelengths_nm, const std::string& path) {
   for (std::size_t b = 1; b < wavelengths_nm.size(); ++b)
@@ -83,7 +77,7 @@ class SpectralExrSource final : public SpectralImageSource {
 }  // namespace
 
 std::unique_ptr<SpectralImageSource> open_spectral_image(const std::string& path) {
-  const std::string e = lower_extension(path);
+  const std::string e = lower_case_extension(path);
   if (e == ".exr") return std::make_unique<SpectralExrSource>(path);
   if (e == ".hdr") return std::make_unique<EnviSource>(path);
   const std::filesystem::path p(path);

@@ -1,16 +1,16 @@
 #pragma once
-// Names as users type them: comparison that ignores ASCII case, and the known name nearest to
-// a mistyped one (Levenshtein distance, ignoring case), for "did you mean ...?" in errors.
+// Names as users type them: the known name nearest to a mistyped one (Levenshtein distance,
+// ignoring ASCII case), for "did you mean ...?" in errors; the comparison that ignores ASCII
+// case is spectral/ascii_case.hpp's.
 
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 
-namespace specshade {
+#include "spectral/ascii_case.hpp"
 
-// a and b equal but for the case of ASCII letters.
-bool equals_ignoring_case(std::string_view a, std::string_view b);
+namespace specshade {
 
 // The candidate nearest to name, if it is near enough to be what was meant: at most 1 edit
 // for names up to 4 characters, 2 up to 8, 3 beyond. Ties go to the first candidate.

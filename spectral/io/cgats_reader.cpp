@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "spectral/ascii_case.hpp"
 #include "spectral/errors.hpp"
 #include "spectral/io/delimited_text.hpp"
 #include "spectral/io/text_input.hpp"
@@ -80,12 +81,6 @@ struct Table {
 };
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
-
-bool iequals(std::string_view a, std::string_view b) {
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-           return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
-         });
-}
 
 // Whitespace-separated tokens of one line. A token starting with '"' is a string up to the
 // next lone '"' ("" inside stands for one quote); '#' at the start of a token begins a
@@ -156,7 +151,7 @@ std::optional<std::size_t> parse_count(std::string_view text) {
 // SPECTRAL_NM_<nm>, nm<nm>, NM_<nm> (i1Profiler); <nm> digits with an optional decimal part.
 std::optional<double> spectral_wavelength_nm(std::string_view name) {
   for (std::string_view prefix : {"SPECTRAL_NM_", "SPECTRAL_NM", "SPECTRAL_", "SPEC_", "NM_", "NM"}) {
-    if (name.size() <= prefix.size() || !iequals(name.substr(0, prefix.size()), prefix)) continue;
+    if (name.size() <= prefix.size() || !equals_ignoring_case(name.substr(0, prefix.size()), prefix)) continue;
     const std::string_view number = name.substr(prefix.size());
     std::size_t digits = 0, dots = 0;
     for (char c : number) {
@@ -173,7 +168,7 @@ std::optional<double> spectral_wavelength_nm(std::string_view name) {
 std::optional<std::size_t> find_field(const Table& t, std::initializer_list<std::string_view> names) {
   for (std::string_view name : names)
     for (std::size_t i = 0; i < t.fields.size(); ++i)
-      if (iequals(t.fields[i].name, name)) return i;
+      if (equals_ignoring_case(t.fields[i].name, name)) return i;
   return std::nullopt;
 }
 
@@ -206,7 +201,8 @@ void prepare_data(Table& t) {
         std::count(t.kinds.begin(), t.kinds.begin() + static_cast<std::ptrdiff_t>(*t.label_column), FieldKind::Text));
 }
 
-std::string format_nm(double nm) { return fmt::format("{:g}", nm); }
+// %g: at most 6 significant digits, as the keywords and field names of a file usually are.
+std::string format_nm_6_digits(double nm) { return fmt::format("{:g}", nm); }
 
 std::string field_list(const std::vector<Field>& fields) {
   std::string list;
@@ -528,7 +524,7 @@ std::vector<SpectralField> spectral_fields(const Table& t, const std::string& so
       const Field& a = t.fields[std::min(fields[i].column, fields[i - 1].column)];
       const Field& b = t.fields[std::max(fields[i].column, fields[i - 1].column)];
       throw ParseError(source, b.line,
-                       "duplicate wavelength " + format_nm(fields[i].wavelength_nm) + " nm: fields '" + a.name +
+                       "duplicate wavelength " + format_nm_6_digits(fields[i].wavelength_nm) + " nm: fields '" + a.name +
                            "' and '" + b.name + "'; expected each wavelength once");
     }
 
@@ -545,17 +541,17 @@ std::vector<SpectralField> spectral_fields(const Table& t, const std::string& so
                        "; the wavelengths of the field names are used");
   };
   if (bands && *bands != static_cast<double>(fields.size()))
-    contradiction("SPECTRAL_BANDS", "SPECTRAL_BANDS is " + format_nm(*bands) + " but the data format has " +
+    contradiction("SPECTRAL_BANDS", "SPECTRAL_BANDS is " + format_nm_6_digits(*bands) + " but the data format has " +
                                         std::to_string(fields.size()) + " spectral fields");
   if (start && !(std::abs(*start - fields.front().wavelength_nm) <= 0.5))
-    contradiction("SPECTRAL_START_NM", "SPECTRAL_START_NM is " + format_nm(*start) + " but the spectral fields start at " +
-                                           format_nm(fields.front().wavelength_nm) + " nm ('" + first_name + "')");
+    contradiction("SPECTRAL_START_NM", "SPECTRAL_START_NM is " + format_nm_6_digits(*start) + " but the spectral fields start at " +
+                                           format_nm_6_digits(fields.front().wavelength_nm) + " nm ('" + first_name + "')");
   if (end && !(std::abs(*end - fields.back().wavelength_nm) <= 0.5))
-    contradiction("SPECTRAL_END_NM", "SPECTRAL_END_NM is " + format_nm(*end) + " but the spectral fields end at " +
-                                         format_nm(fields.back().wavelength_nm) + " nm ('" + last_name + "')");
+    contradiction("SPECTRAL_END_NM", "SPECTRAL_END_NM is " + format_nm_6_digits(*end) + " but the spectral fields end at " +
+                                         format_nm_6_digits(fields.back().wavelength_nm) + " nm ('" + last_name + "')");
   if (keywords_agree && start && end && fields.size() > 1 && !(*end > *start))
     throw ParseError(source, keyword_line("SPECTRAL_END_NM"),
-                     "SPECTRAL_END_NM " + format_nm(*end) + " is not above SPECTRAL_START_NM " + format_nm(*start) +
+                     "SPECTRAL_END_NM " + format_nm_6_digits(*end) + " is not above SPECTRAL_START_NM " + format_nm_6_digits(*start) +
                          "; expected the first and last wavelengths of " + std::to_string(fields.size()) + " bands");
   if (keywords_agree && start && end && bands && fields.size() > 1) {
     const double step = (*end - *start) / static_cast<double>(fields.size() - 1);
@@ -563,9 +559,9 @@ std::vector<SpectralField> spectral_fields(const Table& t, const std::string& so
       const double nm = i + 1 == fields.size() ? *end : *start + step * static_cast<double>(i);
       if (!(std::abs(nm - fields[i].wavelength_nm) <= 0.5))
         throw ParseError(source, t.fields[fields[i].column].line,
-                         "field '" + t.fields[fields[i].column].name + "' is not on the grid " + format_nm(*start) +
-                             "-" + format_nm(*end) + " nm in " + format_nm(*bands) + " bands (expected " +
-                             format_nm(nm) + " nm) of SPECTRAL_START_NM / SPECTRAL_END_NM / SPECTRAL_BANDS");
+                         "field '" + t.fields[fields[i].column].name + "' is not on the grid " + format_nm_6_digits(*start) +
+                             "-" + format_nm_6_digits(*end) + " nm in " + format_nm_6_digits(*bands) + " bands (expected " +
+                             format_nm_6_digits(nm) + " nm) of SPECTRAL_START_NM / SPECTRAL_END_NM / SPECTRAL_BANDS");
       fields[i].wavelength_nm = nm;
     }
   }

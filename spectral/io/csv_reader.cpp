@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "spectral/ascii_case.hpp"
 #include "spectral/errors.hpp"
 #include "spectral/io/delimited_text.hpp"
 #include "spectral/io/text_input.hpp"
@@ -17,20 +18,12 @@ namespace {
 
 using Fields = std::vector<std::string_view>;
 
-char ascii_lower(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
-
-std::string lower(std::string_view s) {
-  std::string out(s);
-  std::transform(out.begin(), out.end(), out.begin(), ascii_lower);
-  return out;
-}
-
 // Shortest form (%g): 3.8e-07 and 0.38, which std::to_string would print as 0.000000.
 std::string format_number(double value) { return fmt::format("{:g}", value); }
 
 // A header cell that names a wavelength column ("wavelength_nm", "Wavelength (nm)", "nm").
 bool names_wavelength_column(std::string_view cell) {
-  const std::string name = lower(cell);
+  const std::string name = ascii_lower(cell);
   if (name.rfind("wavelength", 0) == 0 || name.rfind("lambda", 0) == 0 || name.rfind("\xCE\xBB", 0) == 0) return true;
   return name == "nm" || name == "wl" || name == "wl_nm" || name == "wl (nm)";
 }
@@ -47,7 +40,7 @@ std::optional<HeaderWavelength> header_wavelength(std::string_view cell) {
     s = trim_blanks(s.substr(0, s.size() - 2));
   std::size_t digits = 0;
   while (digits < s.size() && !(s[digits] >= '0' && s[digits] <= '9') && s[digits] != '.') ++digits;
-  const std::string prefix = lower(s.substr(0, digits));
+  const std::string prefix = ascii_lower(s.substr(0, digits));
   static constexpr std::array<std::string_view, 12> kPrefixes{
       "", "nm", "nm_", "r", "r_", "spec_", "spectral_", "spectrum_", "wl", "wl_", "lambda_", "\xCE\xBB"};
   if (std::find(kPrefixes.begin(), kPrefixes.end(), prefix) == kPrefixes.end()) return std::nullopt;
@@ -91,7 +84,7 @@ std::size_t name_column(const Fields& header, std::size_t count) {
   for (std::string_view wanted : {"name", "sample_name", "samplename", "sample name", "sample", "label", "patch",
                                   "patch_name", "id", "sample_id", "sampleid"})
     for (std::size_t i = 0; i < count; ++i)
-      if (lower(header[i]) == wanted) return i;
+      if (ascii_lower(header[i]) == wanted) return i;
   return 0;
 }
 

@@ -15,6 +15,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "spectral/ascii_case.hpp"
 #include "spectral/errors.hpp"
 #include "spectral/io/text_input.hpp"
 
@@ -22,31 +23,26 @@ namespace specshade {
 
 namespace {
 
-std::string_view trim(std::string_view s) {
+// Trims what std::isspace calls space in the C locale.
+std::string_view trim_whitespace(std::string_view s) {
   const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f'; };
   while (!s.empty() && space(s.front())) s.remove_prefix(1);
   while (!s.empty() && space(s.back())) s.remove_suffix(1);
   return s;
 }
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return out;
-}
-
 // Collapses runs of whitespace inside a key to one space ("header  offset" = "header offset").
 std::string normalised_key(std::string_view key) {
   std::string out;
   bool space = false;
-  for (char c : trim(key)) {
+  for (char c : trim_whitespace(key)) {
     if (c == ' ' || c == '\t') {
       space = true;
       continue;
     }
     if (space && !out.empty()) out += ' ';
     space = false;
-    out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    out += ascii_lower(c);
   }
   return out;
 }
@@ -80,13 +76,13 @@ RawHeader split_header(std::string_view text, const std::string& source) {
     lines.push_back(text.substr(start, end - start));
     start = end + 1;
   }
-  if (lines.empty() || trim(lines[0]).substr(0, 4) != "ENVI")
+  if (lines.empty() || trim_whitespace(lines[0]).substr(0, 4) != "ENVI")
     throw ParseError(source, 1,
                      fmt::format("expected 'ENVI' at the start of the first line of an ENVI header, found '{}'",
-                                 lines.empty() ? std::string() : std::string(trim(lines[0]).substr(0, 40))));
+                                 lines.empty() ? std::string() : std::string(trim_whitespace(lines[0]).substr(0, 40))));
   RawHeader header;
   for (std::size_t i = 1; i < lines.size(); ++i) {
-    const std::string_view line = trim(lines[i]);
+    const std::string_view line = trim_whitespace(lines[i]);
     if (line.empty() || line.front() == ';') continue;
     const std::size_t eq = line.find('=');
     if (eq == std::string_view::npos) continue;
@@ -94,7 +90,7 @@ RawHeader split_header(std::string_view text, const std::string& source) {
     if (key.empty()) throw ParseError(source, i + 1, "expected a key before '='");
     Entry entry;
     entry.line = i + 1;
-    const std::string_view value = trim(line.substr(eq + 1));
+    const std::string_view value = trim_whitespace(line.substr(eq + 1));
     if (!value.empty() && value.front() == '{') {
       entry.braced = true;
       // The content after '{', line by line, to the line ending in '}'.
@@ -109,13 +105,13 @@ RawHeader split_header(std::string_view text, const std::string& source) {
         line_starts.emplace_back(content.size(), j + 1);
         content += piece;
         if (closed) break;
-        for (++j; j < lines.size() && !trim(lines[j]).empty() && trim(lines[j]).front() == ';';) ++j;
+        for (++j; j < lines.size() && !trim_whitespace(lines[j]).empty() && trim_whitespace(lines[j]).front() == ';';) ++j;
         if (j >= lines.size())
           throw ParseError(source, entry.line, fmt::format("'{} = {{' is not closed: expected '}}' at the end of a line", key));
-        piece = trim(lines[j]);
+        piece = trim_whitespace(lines[j]);
       }
       i = j;
-      entry.value = std::string(trim(content));
+      entry.value = std::string(trim_whitespace(content));
       const auto line_of = [&](std::size_t offset) {
         std::size_t l = line_starts.front().second;
         for (const auto& [start, n] : line_starts)
@@ -130,7 +126,7 @@ RawHeader split_header(std::string_view text, const std::string& source) {
         std::size_t first = start;
         while (first < content.size() && first < start + field.size() && std::isspace(static_cast<unsigned char>(content[first])))
           ++first;
-        entry.items.push_back({std::string(trim(field)), line_of(first)});
+        entry.items.push_back({std::string(trim_whitespace(field)), line_of(first)});
         if (comma == std::string::npos) break;
         start = comma + 1;
       }
@@ -245,7 +241,7 @@ EnviHeader parse_envi_header(std::string_view text, const std::string& source) {
                        fmt::format("samples {} × lines {} × bands {} is beyond any data file", h.samples, h.lines, h.bands));
   }
   const Entry& interleave = required(raw, "interleave", source, "bsq, bil or bip");
-  const std::string il = lower(interleave.value);
+  const std::string il = ascii_lower(interleave.value);
   if (il == "bsq") h.interleave = EnviInterleave::BSQ;
   else if (il == "bil") h.interleave = EnviInterleave::BIL;
   else if (il == "bip") h.interleave = EnviInterleave::BIP;
@@ -256,7 +252,7 @@ EnviHeader parse_envi_header(std::string_view text, const std::string& source) {
     h.header_offset = integer(it->second, "header offset", source, 0, std::uint64_t{1} << 53, "a byte count >= 0");
   if (const auto it = raw.entries.find("file type"); it != raw.entries.end()) {
     h.file_type = it->second.value;
-    if (lower(h.file_type) != "envi standard")
+    if (ascii_lower(h.file_type) != "envi standard")
       throw ParseError(source, it->second.line,
                        fmt::format("file type: expected 'ENVI Standard' (an image cube), found '{}'", h.file_type));
   }
@@ -277,7 +273,7 @@ EnviHeader parse_envi_header(std::string_view text, const std::string& source) {
       h.wavelength_units = u->second.value;
       units_line = u->second.line;
     }
-    const std::string units = lower(h.wavelength_units);
+    const std::string units = ascii_lower(h.wavelength_units);
     bool micrometres = false;
     if (units == "nanometers" || units == "nanometer" || units == "nanometres" || units == "nm") micrometres = false;
     else if (units == "micrometers" || units == "micrometer" || units == "micrometres" || units == "microns" ||
@@ -321,7 +317,7 @@ EnviHeader read_envi_header(const std::string& path) { return parse_envi_header(
 std::string find_envi_data_file(const std::string& header_path, EnviInterleave interleave) {
   const std::filesystem::path header(header_path);
   std::string base = header_path;
-  if (lower(header.extension().string()) == ".hdr") base = (header.parent_path() / header.stem()).string();
+  if (lower_case_extension(header_path) == ".hdr") base = (header.parent_path() / header.stem()).string();
   std::vector<std::string> extensions{"img", "dat", "sli", "hyspex", "raw", to_string(interleave)};
   std::vector<std::string> candidates;
   if (base != header_path) candidates.push_back(base);

@@ -1,9 +1,7 @@
 #include "spectral/io/spectral_file.hpp"
 
-#include <algorithm>
-#include <cctype>
-#include <filesystem>
 
+#include "spectral/ascii_case.hpp"
 #include "spectral/io/cgats_reader.hpp"
 #include "spectral/io/csv_reader.hpp"
 #include "spectral/io/cxf_reader.hpp"
@@ -12,12 +10,6 @@
 namespace specshade {
 
 namespace {
-
-std::string lower_extension(std::string_view path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
 
 // The first whitespace-separated word of a line.
 std::string_view first_word(std::string_view line) {
@@ -52,7 +44,7 @@ bool looks_like_cgats(std::string_view text) {
 }  // namespace
 
 SpectralFileFormat detect_spectral_file_format(std::string_view path, std::string_view text) {
-  const std::string ext = lower_extension(path);
+  const std::string ext = lower_case_extension(path);
   if (ext == ".csv") return SpectralFileFormat::Csv;
   for (const char* cgats : {".sp", ".ti1", ".ti2", ".ti3", ".cgats", ".cgt"})
     if (ext == cgats) return SpectralFileFormat::Cgats;

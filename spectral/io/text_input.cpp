@@ -9,19 +9,12 @@
 #include <fstream>
 #include <system_error>
 
+#include "spectral/ascii_case.hpp"
 #include "spectral/errors.hpp"
 
 namespace specshade {
 
 namespace {
-
-char ascii_lower(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
-
-// text equals lower (lower case) but for the case of ASCII letters.
-bool equals_ignoring_case(std::string_view text, std::string_view lower) {
-  return text.size() == lower.size() &&
-         std::equal(text.begin(), text.end(), lower.begin(), [](char t, char l) { return ascii_lower(t) == l; });
-}
 
 // nan(n-char-sequence) of C and C++ (strtod, std::from_chars): letters, digits and '_'.
 bool is_nan_with_payload(std::string_view unsigned_token) {
