@@ -12,18 +12,9 @@ namespace {
 enum Basis { White, Cyan, Magenta, Yellow, Red, Green, Blue };
 
 // The seven bases on kUpsamplingShape (471 x 7), columns in the order of Basis.
-const Eigen::MatrixXd& basis_on_upsampling_shape() {
-  static const Eigen::MatrixXd values = [] {
-    const MultiSpectralDistributions& basis = smits1999_basis();
-    const std::vector<double> nodes = kUpsamplingShape.wavelengths_nm();
-    constexpr std::array<const char*, 7> names{"white", "cyan", "magenta", "yellow", "red", "green", "blue"};
-    Eigen::MatrixXd out(static_cast<Eigen::Index>(nodes.size()), 7);
-    for (int c = 0; c < 7; ++c) {
-      const std::vector<double> v = basis.channel(names[static_cast<std::size_t>(c)]).sample(nodes);
-      for (std::size_t i = 0; i < v.size(); ++i) out(static_cast<Eigen::Index>(i), c) = v[i];
-    }
-    return out;
-  }();
+const Eigen::MatrixXd& smits1999_bases_on_upsampling_shape() {
+  static constexpr std::array<const char*, 7> names{"white", "cyan", "magenta", "yellow", "red", "green", "blue"};
+  static const Eigen::MatrixXd values = channels_on_upsampling_shape(smits1999_basis(), names);
   return values;
 }
 
@@ -63,7 +54,7 @@ SpectralDistribution smits1999_spectrum(const Eigen::Vector3d& rgb) {
       w[Red] = r - g;
     }
   }
-  const Eigen::VectorXd values = basis_on_upsampling_shape() * w;
+  const Eigen::VectorXd values = smits1999_bases_on_upsampling_shape() * w;
   return SpectralDistribution(kUpsamplingShape.wavelengths_nm(), std::vector<double>(values.begin(), values.end()),
                               "smits1999", Interpolation::Linear);
 }

@@ -77,4 +77,14 @@ void check_upsampling_rgb(const Eigen::Vector3d& rgb, std::string_view what) {
                                         rgb[0], rgb[1], rgb[2]));
 }
 
+Eigen::MatrixXd channels_on_upsampling_shape(const MultiSpectralDistributions& basis, std::span<const char* const> names) {
+  const std::vector<double> nodes = kUpsamplingShape.wavelengths_nm();
+  Eigen::MatrixXd out(static_cast<Eigen::Index>(nodes.size()), static_cast<Eigen::Index>(names.size()));
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    const std::vector<double> v = basis.channel(names[c]).sample(nodes);
+    for (std::size_t i = 0; i < v.size(); ++i) out(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(c)) = v[i];
+  }
+  return out;
+}
+
 }  // namespace specshade

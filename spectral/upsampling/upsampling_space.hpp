@@ -19,6 +19,7 @@
 // matrices use the integrated ones.
 
 #include <Eigen/Core>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -56,5 +57,9 @@ std::vector<std::string> upsampling_space_names();
 
 // Throws InvalidArgument "<what>: ..." unless every component of rgb is finite and in [0, 1].
 void check_upsampling_rgb(const Eigen::Vector3d& rgb, std::string_view what);
+
+// The channels `names` of a basis sampled on kUpsamplingShape, one column each (471 x
+// names.size()), in the order of names: the matrix a basis method multiplies its weights by.
+Eigen::MatrixXd channels_on_upsampling_shape(const MultiSpectralDistributions& basis, std::span<const char* const> names);
 
 }  // namespace specshade
