@@ -19,10 +19,10 @@ void check_white(const Eigen::Vector3d& white_XYZ) {
 
 }  // namespace
 
-Eigen::Vector3d CIE_RGB_to_Lab(const Eigen::Array3d& RGB, const Eigen::Vector3d& white_XYZ) {
+Eigen::Vector3d CIE_RGB_to_Lab(const Eigen::Array3d& CIE_RGB, const Eigen::Vector3d& white_XYZ) {
   check_white(white_XYZ);
-  if (!RGB.allFinite()) throw InvalidArgument("CIE_RGB_to_Lab: the RGB colour is not finite");
-  const Eigen::Vector3d XYZ = rgb_colour_space("cie-rgb").RGB_to_XYZ * RGB.matrix();
+  if (!CIE_RGB.allFinite()) throw InvalidArgument("CIE_RGB_to_Lab: the RGB colour is not finite");
+  const Eigen::Vector3d XYZ = rgb_colour_space("cie-rgb").RGB_to_XYZ * CIE_RGB.matrix();
   return XYZ_to_Lab(XYZ, white_XYZ);
 }
 

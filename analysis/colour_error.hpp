@@ -20,7 +20,7 @@ inline Eigen::Vector3d cie_rgb_display_white_XYZ() { return Eigen::Vector3d::One
 
 // L*a*b* of a CIE 1931 RGB colour relative to white_XYZ (finite, every component > 0).
 // Throws InvalidArgument for a non-finite colour or a bad white.
-Eigen::Vector3d CIE_RGB_to_Lab(const Eigen::Array3d& RGB, const Eigen::Vector3d& white_XYZ);
+Eigen::Vector3d CIE_RGB_to_Lab(const Eigen::Array3d& CIE_RGB, const Eigen::Vector3d& white_XYZ);
 
 struct DeltaEImage {
   std::vector<double> delta_E;       // ΔE00 per pixel, row-major from the top row

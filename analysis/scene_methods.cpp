@@ -79,7 +79,7 @@ std::vector<Timed> timed_interleaved(const std::vector<std::function<Render(cons
   return out;
 }
 
-ErrorStatistics delta_E00(const Render& reference, const Render& test) {
+ErrorStatistics delta_E00_statistics(const Render& reference, const Render& test) {
   const DeltaEImage d = delta_E00_image(reference.cie_rgb, test.cie_rgb, cie_rgb_display_white_XYZ());
   return error_statistics(d.delta_E, reference.coverage);
 }
@@ -154,7 +154,7 @@ std::vector<MethodRow> evaluate_scene_methods(const Scene& scene_in, const Scene
   for (std::size_t i = 0; i < methods.size(); ++i) {
     const SceneMethod& m = methods[i];
     const Timed& t = times[i];
-    const ErrorStatistics e = delta_E00(reference, t.render);
+    const ErrorStatistics e = delta_E00_statistics(reference, t.render);
     MethodRow row;
     row.name = m.name;
     row.family = m.family;
@@ -200,8 +200,8 @@ FigurePathRow evaluate_figure_paths(const PaperFigure& figure, const SceneMethod
       rgb_round_cpu[r] += rgb.shading_cpu_seconds[r];
       exact_round_cpu[r] += exact.shading_cpu_seconds[r];
     }
-    row.rgb_delta_E00_max = std::max(row.rgb_delta_E00_max, delta_E00(reference.render, rgb.render).max);
-    row.exact_delta_E00_max = std::max(row.exact_delta_E00_max, delta_E00(reference.render, exact.render).max);
+    row.rgb_delta_E00_max = std::max(row.rgb_delta_E00_max, delta_E00_statistics(reference.render, rgb.render).max);
+    row.exact_delta_E00_max = std::max(row.exact_delta_E00_max, delta_E00_statistics(reference.render, exact.render).max);
   }
   const double n = static_cast<double>(std::max<std::size_t>(row.pixels, 1));
   row.rgb_ns_per_pixel = rgb_ns / n;

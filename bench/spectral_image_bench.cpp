@@ -28,8 +28,8 @@
 namespace specshade {
 namespace {
 
-constexpr std::size_t kSide = 1024, kBands = 31;
-constexpr std::size_t kBytes = kSide * kSide * kBands * sizeof(float);
+constexpr std::size_t kCubeSide = 1024, kCubeBands = 31;
+constexpr std::size_t kCubeBytes = kCubeSide * kCubeSide * kCubeBands * sizeof(float);
 
 const std::string& cube_header() {
   static const std::string header = [] {
@@ -38,15 +38,15 @@ const std::string& cube_header() {
     static const std::filesystem::path removed_at_exit = dir;
     std::atexit([] { std::filesystem::remove_all(removed_at_exit); });
     std::ofstream hdr(dir / "cube.hdr");
-    hdr << "ENVI\nsamples = " << kSide << "\nlines = " << kSide << "\nbands = " << kBands
+    hdr << "ENVI\nsamples = " << kCubeSide << "\nlines = " << kCubeSide << "\nbands = " << kCubeBands
         << "\nheader offset = 0\ndata type = 4\ninterleave = bsq\nbyte order = 0\nwavelength units = Nanometers\nwavelength = {";
-    for (std::size_t b = 0; b < kBands; ++b) hdr << (b ? ", " : "") << 400 + 10 * b;
+    for (std::size_t b = 0; b < kCubeBands; ++b) hdr << (b ? ", " : "") << 400 + 10 * b;
     hdr << "}\n";
     std::mt19937 rng(3);
     std::uniform_real_distribution<float> u(0.0f, 1.0f);
-    std::vector<float> band(kSide * kSide);
+    std::vector<float> band(kCubeSide * kCubeSide);
     std::ofstream data(dir / "cube", std::ios::binary);
-    for (std::size_t b = 0; b < kBands; ++b) {
+    for (std::size_t b = 0; b < kCubeBands; ++b) {
       for (float& v : band) v = u(rng);
       data.write(reinterpret_cast<const char*>(band.data()), static_cast<std::streamsize>(band.size() * sizeof(float)));
     }
@@ -55,11 +55,11 @@ const std::string& cube_header() {
   return header;
 }
 
-constexpr std::size_t kRowsPerStrip = (std::size_t{4} << 20) / (kSide * kBands);  // 16 MB of float
+constexpr std::size_t kRowsPerStrip = (std::size_t{4} << 20) / (kCubeSide * kCubeBands);  // 16 MB of float
 
 void BM_EnviPread(benchmark::State& state) {
   const std::string data = cube_header().substr(0, cube_header().size() - 4);
-  std::vector<unsigned char> buffer(kRowsPerStrip * kSide * kBands * sizeof(float));
+  std::vector<unsigned char> buffer(kRowsPerStrip * kCubeSide * kCubeBands * sizeof(float));
   for (auto _ : state) {
     const int fd = ::open(data.c_str(), O_RDONLY);
     std::size_t total = 0;
@@ -70,22 +70,22 @@ void BM_EnviPread(benchmark::State& state) {
     }
     ::close(fd);
     benchmark::DoNotOptimize(buffer.data());
-    if (total != kBytes) state.SkipWithError("short read");
+    if (total != kCubeBytes) state.SkipWithError("short read");
   }
-  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * kBytes));
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * kCubeBytes));
 }
 BENCHMARK(BM_EnviPread)->Unit(benchmark::kMillisecond);
 
 void BM_EnviReadStrips(benchmark::State& state) {
   EnviReader reader(cube_header());
-  std::vector<float> strip(kRowsPerStrip * kSide * kBands);
+  std::vector<float> strip(kRowsPerStrip * kCubeSide * kCubeBands);
   for (auto _ : state)
-    for (std::size_t y0 = 0; y0 < kSide; y0 += kRowsPerStrip) {
-      const std::size_t y1 = std::min(kSide, y0 + kRowsPerStrip);
-      reader.read_rows(y0, y1, std::span<float>(strip.data(), (y1 - y0) * kSide * kBands));
+    for (std::size_t y0 = 0; y0 < kCubeSide; y0 += kRowsPerStrip) {
+      const std::size_t y1 = std::min(kCubeSide, y0 + kRowsPerStrip);
+      reader.read_rows(y0, y1, std::span<float>(strip.data(), (y1 - y0) * kCubeSide * kCubeBands));
       benchmark::DoNotOptimize(strip.data());
     }
-  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * kBytes));
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * kCubeBytes));
 }
 BENCHMARK(BM_EnviReadStrips)->Unit(benchmark::kMillisecond);
 
@@ -99,19 +99,19 @@ void BM_EnviStripsToXYZ(benchmark::State& state) {
   const auto colours = calculator.colours(MultiSpectralDistributions(wl, Eigen::MatrixXd::Identity(B, B), labels));
   Eigen::Matrix3Xf M(3, B);
   for (Eigen::Index b = 0; b < B; ++b) M.col(b) = (colours[static_cast<std::size_t>(b)].XYZ / 100.0).cast<float>();
-  std::vector<float> strip(kRowsPerStrip * kSide * kBands);
-  Eigen::Matrix3Xf out(3, static_cast<Eigen::Index>(kSide * kSide));
+  std::vector<float> strip(kRowsPerStrip * kCubeSide * kCubeBands);
+  Eigen::Matrix3Xf out(3, static_cast<Eigen::Index>(kCubeSide * kCubeSide));
   for (auto _ : state)
-    for (std::size_t y0 = 0; y0 < kSide; y0 += kRowsPerStrip) {
-      const std::size_t y1 = std::min(kSide, y0 + kRowsPerStrip), n = (y1 - y0) * kSide;
-      reader.read_rows(y0, y1, std::span<float>(strip.data(), n * kBands));
+    for (std::size_t y0 = 0; y0 < kCubeSide; y0 += kRowsPerStrip) {
+      const std::size_t y1 = std::min(kCubeSide, y0 + kRowsPerStrip), n = (y1 - y0) * kCubeSide;
+      reader.read_rows(y0, y1, std::span<float>(strip.data(), n * kCubeBands));
       const Eigen::Map<const Eigen::MatrixXf> S(strip.data(), B, static_cast<Eigen::Index>(n));
-      auto O = out.middleCols(static_cast<Eigen::Index>(y0 * kSide), static_cast<Eigen::Index>(n));
+      auto O = out.middleCols(static_cast<Eigen::Index>(y0 * kCubeSide), static_cast<Eigen::Index>(n));
       O.noalias() = M * S;  // Eigen's GEMM: measured 1.4× faster here than M.lazyProduct(S)
       benchmark::DoNotOptimize(out.data());
     }
-  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * kBytes));
-  state.counters["Mpx/s"] = benchmark::Counter(static_cast<double>(state.iterations() * kSide * kSide) / 1e6,
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * kCubeBytes));
+  state.counters["Mpx/s"] = benchmark::Counter(static_cast<double>(state.iterations() * kCubeSide * kCubeSide) / 1e6,
                                                benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_EnviStripsToXYZ)->Unit(benchmark::kMillisecond);

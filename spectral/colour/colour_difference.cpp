@@ -18,7 +18,7 @@ constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
 // Hue differences this close to ±180° are opposite hues up to atan2 rounding.
 constexpr double kOppositeHueTolerance_deg = 1e-9;
 
-void require_finite(const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2, const char* what) {
+void require_finite_Lab(const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2, const char* what) {
   if (!Lab_1.allFinite() || !Lab_2.allFinite()) throw InvalidArgument(std::string(what) + ": non-finite L*a*b*");
 }
 
@@ -72,14 +72,14 @@ ColourDifferenceTerms finite_terms(ColourDifferenceTerms terms, const char* what
 }  // namespace
 
 ColourDifferenceTerms delta_E_CIE1976_terms(const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2) {
-  require_finite(Lab_1, Lab_2, "delta_E_CIE1976");
+  require_finite_Lab(Lab_1, Lab_2, "delta_E_CIE1976");
   const ChromaHueDifference d = chroma_hue_difference(Lab_1, Lab_2);
   return finite_terms({(Lab_1 - Lab_2).stableNorm(), Lab_2.x() - Lab_1.x(), d.delta_C, d.delta_H}, "delta_E_CIE1976");
 }
 
 ColourDifferenceTerms delta_E_CIE1994_terms(const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2,
                                             CIE1994Application application) {
-  require_finite(Lab_1, Lab_2, "delta_E_CIE1994");
+  require_finite_Lab(Lab_1, Lab_2, "delta_E_CIE1994");
   const bool textiles = application == CIE1994Application::Textiles;
   const double k_L = textiles ? 2.0 : 1.0;
   const double K_1 = textiles ? 0.048 : 0.045;
@@ -99,7 +99,7 @@ double delta_E_CIE1994(const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_
 }
 
 ColourDifferenceTerms delta_E_CMC_terms(const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2, double l, double c) {
-  require_finite(Lab_1, Lab_2, "delta_E_CMC");
+  require_finite_Lab(Lab_1, Lab_2, "delta_E_CMC");
   if (!(std::isfinite(l) && std::isfinite(c) && l > 0.0 && c > 0.0))
     throw InvalidArgument("delta_E_CMC: l and c must be finite and > 0");
   const ChromaHueDifference d = chroma_hue_difference(Lab_1, Lab_2);
@@ -123,13 +123,13 @@ double delta_E_CMC(const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2, d
 }
 
 double delta_E_CIE1976(const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2) {
-  require_finite(Lab_1, Lab_2, "delta_E_CIE1976");
+  require_finite_Lab(Lab_1, Lab_2, "delta_E_CIE1976");
   return finite_result((Lab_1 - Lab_2).stableNorm(), "delta_E_CIE1976");
 }
 
 ColourDifferenceTerms delta_E_CIE2000_terms(const Eigen::Vector3d& Lab_1, const Eigen::Vector3d& Lab_2, double k_L,
                                             double k_C, double k_H) {
-  require_finite(Lab_1, Lab_2, "delta_E_CIE2000");
+  require_finite_Lab(Lab_1, Lab_2, "delta_E_CIE2000");
   if (!(std::isfinite(k_L) && std::isfinite(k_C) && std::isfinite(k_H) && k_L > 0.0 && k_C > 0.0 && k_H > 0.0))
     throw InvalidArgument("delta_E_CIE2000: k_L, k_C and k_H must be finite and > 0");
   const double L_1 = Lab_1.x(), a_1 = Lab_1.y(), b_1 = Lab_1.z();

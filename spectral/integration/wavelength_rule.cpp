@@ -14,7 +14,8 @@ namespace specshade {
 
 namespace {
 
-std::string format_nm(double value) {
+// Fixed notation without trailing zeros: "380", "0.5", never an exponent.
+std::string format_nm_fixed(double value) {
   std::string s = fmt::format("{:f}", value);
   s.erase(s.find_last_not_of('0') + 1);
   if (!s.empty() && s.back() == '.') s.pop_back();
@@ -30,7 +31,7 @@ void check_cmfs(const MultiSpectralDistributions& cmfs, const Eigen::RowVector3d
 
 void check_range(double start_nm, double end_nm, const std::string& who) {
   if (!std::isfinite(start_nm) || !std::isfinite(end_nm) || !(start_nm < end_nm))
-    throw InvalidArgument(who + ": range [" + format_nm(start_nm) + ", " + format_nm(end_nm) +
+    throw InvalidArgument(who + ": range [" + format_nm_fixed(start_nm) + ", " + format_nm_fixed(end_nm) +
                           "] nm is not finite and increasing");
 }
 
@@ -39,7 +40,7 @@ bool is_whole(double value) { return std::abs(value - std::round(value)) <= 1e-9
 void check_whole_nm(double start_nm, double end_nm, const std::string& who) {
   check_range(start_nm, end_nm, who);
   if (!is_whole(start_nm) || !is_whole(end_nm))
-    throw InvalidArgument(who + ": range [" + format_nm(start_nm) + ", " + format_nm(end_nm) +
+    throw InvalidArgument(who + ": range [" + format_nm_fixed(start_nm) + ", " + format_nm_fixed(end_nm) +
                           "] nm must start and end on whole nanometres (the 1 nm tables)");
 }
 
@@ -75,7 +76,7 @@ TristimulusWeights brute_force_rule(const MultiSpectralDistributions& cmfs, cons
   check_range(start_nm, end_nm, who);
   const SpectralShape shape{start_nm, end_nm, interval_nm};
   TristimulusWeights rule =
-      point_sampling_weights(cmfs, nullptr, shape, "brute force " + format_nm(interval_nm) + " nm");
+      point_sampling_weights(cmfs, nullptr, shape, "brute force " + format_nm_fixed(interval_nm) + " nm");
   normalise(rule, luminance_row, 1.0);
   return rule;
 }
@@ -89,13 +90,13 @@ TristimulusWeights astm_e2022_rule(const MultiSpectralDistributions& cmfs, const
   const double width_nm = std::round(end_nm) - std::round(start_nm);
   if (!std::isfinite(interval_nm) || !is_whole(interval_nm) || interval_nm < 2.0 ||
       !is_whole(width_nm / std::round(interval_nm)))
-    throw InvalidArgument(who + ": interval " + format_nm(interval_nm) + " nm must be a whole number >= 2 dividing " +
-                          format_nm(width_nm) + " nm");
+    throw InvalidArgument(who + ": interval " + format_nm_fixed(interval_nm) + " nm must be a whole number >= 2 dividing " +
+                          format_nm_fixed(width_nm) + " nm");
   const auto interval = static_cast<std::size_t>(std::llround(interval_nm));
   const Eigen::MatrixXd c = cmfs_1nm(cmfs, start_nm, end_nm);
   const Eigen::VectorXd S = illuminant_at(illuminant, wavelengths_1nm(start_nm, end_nm));
   TristimulusWeights rule;
-  rule.name = "ASTM E2022 " + format_nm(interval_nm) + " nm";
+  rule.name = "ASTM E2022 " + format_nm_fixed(interval_nm) + " nm";
   if (illuminant != nullptr) rule.name.append(" (" + illuminant->name() + ")");
   rule.shape = SpectralShape{std::round(start_nm), std::round(end_nm), std::round(interval_nm)};
   rule.wavelengths_nm = rule.shape.wavelengths_nm();
@@ -110,7 +111,7 @@ TristimulusWeights astm_e308_rule(const MultiSpectralDistributions& cmfs, const 
   check_range(start_nm, end_nm, "astm_e308_rule");
   const SpectralShape shape{start_nm, end_nm, interval_nm};
   TristimulusWeights rule = tristimulus_weights(cmfs, luminance_row, &illuminant, TristimulusMethod::ASTME308, shape);
-  rule.name = "ASTM E308 " + format_nm(interval_nm) + " nm";
+  rule.name = "ASTM E308 " + format_nm_fixed(interval_nm) + " nm";
   rule.matrix /= 100.0;  // E308's perfect diffuser Y = 100 -> luminance 1
   rule.k /= 100.0;
   return rule;
@@ -146,7 +147,7 @@ TristimulusWeights gaussian_quadrature_rule(const MultiSpectralDistributions& cm
     const Eigen::RowVector3d c_node = (1.0 - f) * c.row(r0) + f * c.row(r0 + 1);
     const double w_node = (1.0 - f) * w[j0] + f * w[j0 + 1];
     if (!(w_node > 0.0))
-      throw InvalidArgument(who + ": the weight function vanishes at the node " + format_nm(quadrature.nodes[i]) + " nm");
+      throw InvalidArgument(who + ": the weight function vanishes at the node " + format_nm_fixed(quadrature.nodes[i]) + " nm");
     W.col(static_cast<Eigen::Index>(i)) = quadrature.weights[i] * c_node.transpose() / w_node;  // × Δλ = 1 nm
   }
   rule.matrix = W;

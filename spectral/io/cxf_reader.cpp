@@ -48,7 +48,7 @@ pugi::xml_attribute attribute(const pugi::xml_node& node, std::string_view name)
 
 bool is_xml_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
-std::string_view trim(std::string_view s) {
+std::string_view trim_xml_space(std::string_view s) {
   while (!s.empty() && is_xml_space(s.front())) s.remove_prefix(1);
   while (!s.empty() && is_xml_space(s.back())) s.remove_suffix(1);
   return s;
@@ -59,10 +59,11 @@ std::string element_text(const pugi::xml_node& node) {
   std::string text;
   for (const pugi::xml_node& child : node.children())
     if (child.type() == pugi::node_pcdata || child.type() == pugi::node_cdata) text += child.value();
-  return std::string(trim(text));
+  return std::string(trim_xml_space(text));
 }
 
-std::string format_nm(double wavelength_nm) { return fmt::format("{}", wavelength_nm); }
+// The shortest text that reads back as the same double.
+std::string format_nm_exactly(double wavelength_nm) { return fmt::format("{}", wavelength_nm); }
 
 // The wavelengths of one spectrum, and the elements they were read from (for messages).
 struct Grid {
@@ -71,12 +72,13 @@ struct Grid {
   std::vector<double> wavelengths_nm;
 
   std::string describe() const {
-    return format_nm(wavelengths_nm.front()) + "-" + format_nm(wavelengths_nm.back()) + " nm in " +
-           format_nm(increment_nm) + " nm steps (" + std::to_string(wavelengths_nm.size()) + " values)";
+    return format_nm_exactly(wavelengths_nm.front()) + "-" + format_nm_exactly(wavelengths_nm.back()) + " nm in " +
+           format_nm_exactly(increment_nm) + " nm steps (" + std::to_string(wavelengths_nm.size()) + " values)";
   }
 };
 
-struct Spectrum {
+// One cc:ReflectanceSpectrum as read, with where it came from (for messages).
+struct CxfSpectrum {
   std::string object_name;
   std::string specification_id;
   std::size_t index_in_object = 0;  // 1-based
@@ -124,7 +126,7 @@ class Reader {
     // resources, else its root.
     pugi::xml_node where_objects_belong = resources.empty() ? root : resources.front();
     bool seen_collection = false;
-    std::vector<Spectrum> spectra;
+    std::vector<CxfSpectrum> spectra;
     std::size_t object_index = 0;
     for (const pugi::xml_node& r : resources)
       for (const pugi::xml_node& collection : child_elements(r, "ObjectCollection")) {
@@ -141,8 +143,8 @@ class Reader {
                                                std::to_string(object_index) +
                                                " objects without one); expected CxF3 reflectance data");
 
-    const Spectrum& first = spectra.front();
-    for (const Spectrum& s : spectra)
+    const CxfSpectrum& first = spectra.front();
+    for (const CxfSpectrum& s : spectra)
       if (s.grid.wavelengths_nm != first.grid.wavelengths_nm)
         throw ParseError(source_, s.line,
                          "cc:ReflectanceSpectrum of object '" + s.object_name + "' covers " + s.grid.describe() +
@@ -157,7 +159,7 @@ class Reader {
     std::vector<std::string> labels;
     std::vector<std::string> specification_ids;
     for (Eigen::Index c = 0; c < cols; ++c) {
-      const Spectrum& s = spectra[static_cast<std::size_t>(c)];
+      const CxfSpectrum& s = spectra[static_cast<std::size_t>(c)];
       for (Eigen::Index r = 0; r < rows; ++r) values(r, c) = s.values[static_cast<std::size_t>(r)];
       std::string label = s.object_name;
       if (s.spectra_in_object > 1)
@@ -242,7 +244,7 @@ class Reader {
       a = attribute(holder, name);
     }
     if (!a) return std::nullopt;
-    const std::string_view text = trim(a.value());
+    const std::string_view text = trim_xml_space(a.value());
     const ParsedNumber parsed = parse_finite_number(text);
     if (!parsed.ok())
       throw ParseError(source_, line_of(holder),
@@ -251,7 +253,7 @@ class Reader {
     return parsed.value;
   }
 
-  void read_object(const pugi::xml_node& object, std::size_t object_index, std::vector<Spectrum>& spectra,
+  void read_object(const pugi::xml_node& object, std::size_t object_index, std::vector<CxfSpectrum>& spectra,
                    std::vector<std::string>& warnings) const {
     std::string name = attribute(object, "Name").value();
     if (name.empty()) name = attribute(object, "Id").value();
@@ -269,9 +271,9 @@ class Reader {
       spectra.push_back(read_spectrum(elements[k], name, k + 1, elements.size()));
   }
 
-  Spectrum read_spectrum(const pugi::xml_node& element, const std::string& object_name, std::size_t index,
+  CxfSpectrum read_spectrum(const pugi::xml_node& element, const std::string& object_name, std::size_t index,
                          std::size_t count) const {
-    Spectrum s;
+    CxfSpectrum s;
     s.object_name = object_name;
     s.index_in_object = index;
     s.spectra_in_object = count;
@@ -304,7 +306,7 @@ class Reader {
     }
     if (!(*increment > 0))
       throw ParseError(source_, s.line,
-                       where + ": Increment is " + format_nm(*increment) + "; expected a positive step in nm");
+                       where + ": Increment is " + format_nm_exactly(*increment) + "; expected a positive step in nm");
 
     // Values, each with the line it is on.
     for (const pugi::xml_node& child : element.children()) {
@@ -337,14 +339,14 @@ class Reader {
       const double expected = std::round(steps) + 1;
       if (!(std::abs(steps - std::round(steps)) <= 1e-6 * std::max(1.0, std::abs(steps))) || expected < 1)
         throw ParseError(source_, s.line,
-                         where + ": StartWL " + format_nm(*start) + ", EndWL " + format_nm(*end) + " and Increment " +
-                             format_nm(*increment) + " do not make a whole number of steps; expected EndWL = StartWL "
+                         where + ": StartWL " + format_nm_exactly(*start) + ", EndWL " + format_nm_exactly(*end) + " and Increment " +
+                             format_nm_exactly(*increment) + " do not make a whole number of steps; expected EndWL = StartWL "
                                                      "+ n * Increment");
       if (expected != static_cast<double>(s.values.size()))
         throw ParseError(source_, s.line,
                          where + " has " + std::to_string(s.values.size()) + " values; expected " +
-                             fmt::format("{}", expected) + " for " + format_nm(*start) + "-" + format_nm(*end) +
-                             " nm in " + format_nm(*increment) + " nm steps");
+                             fmt::format("{}", expected) + " for " + format_nm_exactly(*start) + "-" + format_nm_exactly(*end) +
+                             " nm in " + format_nm_exactly(*increment) + " nm steps");
     }
 
     s.grid.start_nm = *start;
@@ -354,8 +356,8 @@ class Reader {
       const double w = *start + static_cast<double>(i) * *increment;
       if (!std::isfinite(w) || (i > 0 && !(w > s.grid.wavelengths_nm.back())))
         throw ParseError(source_, s.line,
-                         where + ": StartWL " + format_nm(*start) + " + " + std::to_string(i) + " x Increment " +
-                             format_nm(*increment) + " is not a finite wavelength above the previous one; expected "
+                         where + ": StartWL " + format_nm_exactly(*start) + " + " + std::to_string(i) + " x Increment " +
+                             format_nm_exactly(*increment) + " is not a finite wavelength above the previous one; expected "
                                                      "wavelengths in nm");
       s.grid.wavelengths_nm.push_back(w);
     }

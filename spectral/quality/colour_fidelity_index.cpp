@@ -14,7 +14,7 @@ namespace specshade {
 
 namespace {
 
-constexpr const char* kMetric = "CIE 224 colour fidelity index";
+constexpr const char* kColourFidelityIndexName = "CIE 224 colour fidelity index";
 
 // J'a'b' (columns) of the samples under power, the source's white at Y = 100, seen in CIE
 // 224's viewing conditions.
@@ -61,17 +61,17 @@ double delta_E_to_R_f(double delta_E, double scale_factor) {
 
 ColourFidelityIndex colour_fidelity_index(const SpectralDistribution& test, const ColourFidelitySettings& settings) {
   if (settings.interval_nm != 5.0 && settings.interval_nm != 1.0)
-    throw InvalidArgument(fmt::format("{}: interval {:g} nm, expected 1 (CIE 224) or 5", kMetric, settings.interval_nm));
+    throw InvalidArgument(fmt::format("{}: interval {:g} nm, expected 1 (CIE 224) or 5", kColourFidelityIndexName, settings.interval_nm));
   const SpectralShape shape{380.0, 780.0, settings.interval_nm};
   const auto& cmfs_2 = cmfs_on_grid(Observer::CIE1931_2deg, shape);
   const auto& cmfs_10 = cmfs_on_grid(Observer::CIE1964_10deg, shape);
   const auto& samples = dataset_on_grid(
       settings.interval_nm == 1.0 ? "reflectances/cie224_2017_ces_1nm.csv" : "reflectances/cie224_2017_ces_5nm.csv",
       shape);
-  if (samples.channel_count() != 99) throw InvalidArgument(std::string(kMetric) + ": expected 99 colour evaluation samples");
+  if (samples.channel_count() != 99) throw InvalidArgument(std::string(kColourFidelityIndexName) + ": expected 99 colour evaluation samples");
 
-  const std::vector<double> power_test = tabulate_test_source(test, shape, kMetric);
-  const CorrelatedColourTemperature cct = source_CCT(source_XYZ(cmfs_2, power_test), kMetric);
+  const std::vector<double> power_test = tabulate_test_source(test, shape, kColourFidelityIndexName);
+  const CorrelatedColourTemperature cct = source_CCT(source_XYZ(cmfs_2, power_test), kColourFidelityIndexName);
   const ReferenceIlluminant reference = reference_illuminant_CIE2017(cct.cct_kelvin, shape, cmfs_10);
 
   Eigen::VectorXd hue_test, hue_reference;
@@ -115,7 +115,7 @@ ColourFidelityIndex colour_fidelity_index(const SpectralDistribution& test, cons
   for (int j = 0; j < 16; ++j) {
     auto& bin = result.hue_bins[j];
     if (bin.sample_count == 0)
-      throw InvalidArgument(fmt::format("{}: no colour evaluation sample in hue bin {} under the reference", kMetric, j + 1));
+      throw InvalidArgument(fmt::format("{}: no colour evaluation sample in hue bin {} under the reference", kColourFidelityIndexName, j + 1));
     bin.ab_test /= bin.sample_count;
     bin.ab_reference /= bin.sample_count;
     bin.R_f = delta_E_to_R_f(bin_delta_E[j] / bin.sample_count);
@@ -135,7 +135,7 @@ ColourFidelityIndex colour_fidelity_index(const SpectralDistribution& test, cons
   for (const auto& bin : result.hue_bins)
     finite = finite && std::isfinite(bin.R_f) && std::isfinite(bin.R_cs_percent) && std::isfinite(bin.R_hs) &&
              bin.ab_test.allFinite();
-  if (!finite) throw InvalidArgument(std::string(kMetric) + ": spectrum '" + test.name() + "' gives non-finite results");
+  if (!finite) throw InvalidArgument(std::string(kColourFidelityIndexName) + ": spectrum '" + test.name() + "' gives non-finite results");
   return result;
 }
 

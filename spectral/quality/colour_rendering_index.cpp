@@ -11,7 +11,7 @@ namespace specshade {
 
 namespace {
 
-constexpr const char* kMetric = "CIE 13.3 colour rendering index";
+constexpr const char* kColourRenderingIndexName = "CIE 13.3 colour rendering index";
 constexpr const char* kSamples = "reflectances/cie_cri_tcs.csv";
 
 Eigen::Vector2d uv_1960(const Eigen::Vector3d& XYZ) {
@@ -43,15 +43,15 @@ Eigen::Vector3d UVW(double Y, const Eigen::Vector2d& uv, const Eigen::Vector2d& 
 
 ColourRenderingIndex colour_rendering_index(const SpectralDistribution& test, const ColourRenderingSettings& settings) {
   if (settings.interval_nm != 5.0 && settings.interval_nm != 1.0)
-    throw InvalidArgument(fmt::format("{}: interval {:g} nm, expected 5 (CIE 13.3) or 1", kMetric, settings.interval_nm));
+    throw InvalidArgument(fmt::format("{}: interval {:g} nm, expected 5 (CIE 13.3) or 1", kColourRenderingIndexName, settings.interval_nm));
   const SpectralShape shape{380.0, 780.0, settings.interval_nm};
   const auto& cmfs = cmfs_on_grid(Observer::CIE1931_2deg, shape);
   const auto& samples = dataset_on_grid(kSamples, shape);
-  if (samples.channel_count() != 14) throw InvalidArgument(std::string(kMetric) + ": expected 14 test colour samples");
+  if (samples.channel_count() != 14) throw InvalidArgument(std::string(kColourRenderingIndexName) + ": expected 14 test colour samples");
 
-  const std::vector<double> power_test = tabulate_test_source(test, shape, kMetric);
+  const std::vector<double> power_test = tabulate_test_source(test, shape, kColourRenderingIndexName);
   const Eigen::Vector3d XYZ_test_source = source_XYZ(cmfs, power_test);
-  const CorrelatedColourTemperature cct = source_CCT(XYZ_test_source, kMetric);
+  const CorrelatedColourTemperature cct = source_CCT(XYZ_test_source, kColourRenderingIndexName);
   const ReferenceIlluminant reference = reference_illuminant_CIE1995(cct.cct_kelvin, shape);
 
   const Eigen::Vector2d uv_k = uv_1960(XYZ_test_source);
@@ -93,7 +93,7 @@ ColourRenderingIndex colour_rendering_index(const SpectralDistribution& test, co
   bool finite = std::isfinite(result.CCT_K) && std::isfinite(result.Duv) && std::isfinite(result.DC) &&
                 std::isfinite(result.Ra);
   for (double r : result.R) finite = finite && std::isfinite(r);
-  if (!finite) throw InvalidArgument(std::string(kMetric) + ": spectrum '" + test.name() + "' gives non-finite results");
+  if (!finite) throw InvalidArgument(std::string(kColourRenderingIndexName) + ": spectrum '" + test.name() + "' gives non-finite results");
   return result;
 }
 
