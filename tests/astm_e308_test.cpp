@@ -4,6 +4,7 @@
 // an independent naive implementation, E308's end adjustment).
 #include <gtest/gtest.h>
 
+#include "expect_eigen.hpp"
 #include "reference_tables.hpp"
 
 #include <cmath>
@@ -25,9 +26,9 @@
 namespace specshade {
 namespace {
 
+using test_support::max_abs;
 using test_support::read_reference;
 
-double max_abs(const Eigen::MatrixXd& m) { return m.cwiseAbs().maxCoeff(); }
 
 const SpectralShape kShape380_780_10{380, 780, 10};
 

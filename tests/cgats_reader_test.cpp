@@ -26,7 +26,7 @@
 namespace specshade {
 namespace {
 
-const std::filesystem::path kData = std::filesystem::path(SPECSHADE_TEST_DIR) / "data" / "cgats";
+const std::filesystem::path kCgatsFiles = std::filesystem::path(SPECSHADE_TEST_DIR) / "data" / "cgats";
 
 std::vector<double> range_nm(double start, double end, double step) {
   std::vector<double> w;
@@ -47,7 +47,7 @@ Eigen::MatrixXd dataset_values(const std::string& path, const std::vector<double
   return m;
 }
 
-ParseError parse_error(std::string_view text) {
+ParseError cgats_parse_error(std::string_view text) {
   try {
     read_cgats_text(text, "inline.ti3");
   } catch (const ParseError& e) {
@@ -58,7 +58,7 @@ ParseError parse_error(std::string_view text) {
 }
 
 TEST(CgatsReader, ArgyllChartreadTi3InPercent) {
-  const SpectralTable t = read_cgats_file((kData / "argyll_chartread.ti3").string());
+  const SpectralTable t = read_cgats_file((kCgatsFiles / "argyll_chartread.ti3").string());
   const auto& d = t.distributions;
   EXPECT_EQ(d.wavelengths_nm(), range_nm(380, 730, 10));
   EXPECT_EQ(d.labels(), (std::vector<std::string>{"1", "2", "3", "4", "5", "6"}));  // SAMPLE_ID, not SAMPLE_LOC
@@ -78,7 +78,7 @@ TEST(CgatsReader, ArgyllChartreadTi3InPercent) {
 }
 
 TEST(CgatsReader, I1ProfilerExportWithTabsAndCrlf) {
-  const SpectralTable t = read_cgats_file((kData / "i1profiler_export.txt").string());
+  const SpectralTable t = read_cgats_file((kCgatsFiles / "i1profiler_export.txt").string());
   const auto& d = t.distributions;
   EXPECT_EQ(d.wavelengths_nm(), range_nm(380, 730, 10));
   // SAMPLE_NAME is preferred to SampleID.
@@ -96,7 +96,7 @@ TEST(CgatsReader, I1ProfilerExportWithTabsAndCrlf) {
 }
 
 TEST(CgatsReader, ArgyllSpDividesBySpectralNorm) {
-  const SpectralTable t = read_cgats_file((kData / "argyll_d50.sp").string());
+  const SpectralTable t = read_cgats_file((kCgatsFiles / "argyll_d50.sp").string());
   const auto& d = t.distributions;
   EXPECT_EQ(d.wavelengths_nm(), range_nm(300, 830, 5));
   ASSERT_EQ(d.channel_count(), 1u);
@@ -109,7 +109,7 @@ TEST(CgatsReader, ArgyllSpDividesBySpectralNorm) {
 }
 
 TEST(CgatsReader, RoundedFieldNamesTakeTheExactKeywordGrid) {
-  const SpectralTable t = read_cgats_file((kData / "argyll_spotread_hires.sp").string());
+  const SpectralTable t = read_cgats_file((kCgatsFiles / "argyll_spotread_hires.sp").string());
   const auto& w = t.distributions.wavelengths_nm();
   ASSERT_EQ(w.size(), 106u);
   EXPECT_EQ(w.front(), 380.0);
@@ -132,7 +132,7 @@ TEST(CgatsReader, KeywordsContradictingTheFieldNamesWarnAndTheNamesAreUsed) {
                    "SPECTRAL_START_NM is 380 but the spectral fields start at 400 nm ('SPEC_400')"},
         std::tuple{"keywords_contradict_spectral_end_nm.sp", 13,
                    "SPECTRAL_END_NM is 730 but the spectral fields end at 430 nm ('SPEC_430')"}}) {
-    const std::string path = (kData / file).string();
+    const std::string path = (kCgatsFiles / file).string();
     const SpectralTable t = read_cgats_file(path);
     EXPECT_EQ(t.distributions.wavelengths_nm(), expected) << file;
     EXPECT_NEAR(t.distributions.values()(0, 0), 0.87102, 1e-12) << file;  // 87.102 / SPECTRAL_NORM 100
@@ -141,7 +141,7 @@ TEST(CgatsReader, KeywordsContradictingTheFieldNamesWarnAndTheNamesAreUsed) {
                                  "; the wavelengths of the field names are used");
   }
   // Keywords that agree give no warning.
-  EXPECT_TRUE(read_cgats_file((kData / "argyll_spotread_hires.sp").string()).warnings.empty());
+  EXPECT_TRUE(read_cgats_file((kCgatsFiles / "argyll_spotread_hires.sp").string()).warnings.empty());
 }
 
 // Every spectral file of Debian's argyll package (/usr/share/color/argyll/ref/, installed by
@@ -237,7 +237,7 @@ TEST(CgatsReader, FirstTableWithSpectralFieldsIsRead) {
   // Structural errors in an earlier, non-spectral table are still reported.
   std::string bad = text;
   bad.replace(bad.find("2 0 0 0"), 7, "2 0 0");
-  const ParseError e = parse_error(bad);
+  const ParseError e = cgats_parse_error(bad);
   EXPECT_EQ(e.line(), 10u);
   EXPECT_NE(e.message().find("set 2 has 3 values; expected 4"), std::string::npos) << e.what();
 }
@@ -307,7 +307,7 @@ TEST(CgatsReader, SampleLabels) {
 }
 
 TEST(CgatsReader, StreamTextAndFileAgree) {
-  const std::string path = (kData / "argyll_chartread.ti3").string();
+  const std::string path = (kCgatsFiles / "argyll_chartread.ti3").string();
   std::ifstream in(path, std::ios::binary);
   std::stringstream text;
   text << in.rdbuf();
@@ -325,7 +325,7 @@ TEST(CgatsReader, StreamTextAndFileAgree) {
 // The number rule of text_input.hpp, the same for CSV (tests/csv_reader_test.cpp).
 TEST(CgatsReader, NonFiniteAndOutOfRangeValues) {
   const auto message_for = [](const std::string& value) {
-    return parse_error("CTI3\nBEGIN_DATA_FORMAT\nSAMPLE_ID SPEC_400\nEND_DATA_FORMAT\nBEGIN_DATA\n1 " + value +
+    return cgats_parse_error("CTI3\nBEGIN_DATA_FORMAT\nSAMPLE_ID SPEC_400\nEND_DATA_FORMAT\nBEGIN_DATA\n1 " + value +
                        "\nEND_DATA\n")
         .message();
   };
@@ -377,23 +377,23 @@ TEST(CgatsReader, SetsReadInPlaceAndTokenizedAgree) {
 // of values later in the table comes first), and in a set by wavelength, not by column.
 TEST(CgatsReader, BadValuesAreReportedByWavelengthAfterTheStructure) {
   const std::string head = "CTI3\nBEGIN_DATA_FORMAT\nSAMPLE_ID SPEC_410 SPEC_400\nEND_DATA_FORMAT\nBEGIN_DATA\n";
-  EXPECT_EQ(parse_error(head + "1 0.1 0.2\n2 abc x7\n3 y z\nEND_DATA\n").message(),
+  EXPECT_EQ(cgats_parse_error(head + "1 0.1 0.2\n2 abc x7\n3 y z\nEND_DATA\n").message(),
             "set 2, field 'SPEC_400': expected a number, found 'x7'");
-  EXPECT_EQ(parse_error(head + "1 0.1 0.2\n2 abc x7\n3 y z\nEND_DATA\n").line(), 7u);
-  const ParseError structure = parse_error(head + "1 nan 0.2\n2 0.1 0.2\n3 0.1\nEND_DATA\n");
+  EXPECT_EQ(cgats_parse_error(head + "1 0.1 0.2\n2 abc x7\n3 y z\nEND_DATA\n").line(), 7u);
+  const ParseError structure = cgats_parse_error(head + "1 nan 0.2\n2 0.1 0.2\n3 0.1\nEND_DATA\n");
   EXPECT_EQ(structure.line(), 8u);
   EXPECT_EQ(structure.message().rfind("set 3 has 2 values; expected 3", 0), 0u) << structure.what();
-  EXPECT_EQ(parse_error("CTI3\nNUMBER_OF_SETS 3\n" + head.substr(5) + "1 nan 0.2\nEND_DATA\n").line(), 2u);
+  EXPECT_EQ(cgats_parse_error("CTI3\nNUMBER_OF_SETS 3\n" + head.substr(5) + "1 nan 0.2\nEND_DATA\n").line(), 2u);
 }
 
 TEST(CgatsReader, ErrorsNameFileLineAndExpectation) {
-  const ParseError e = parse_error(
+  const ParseError e = cgats_parse_error(
       "CTI3\nNUMBER_OF_FIELDS 2\nBEGIN_DATA_FORMAT\nSAMPLE_ID SPEC_400\nEND_DATA_FORMAT\nBEGIN_DATA\n1 0.5\n2 abc\nEND_DATA\n");
   EXPECT_EQ(e.file(), "inline.ti3");
   EXPECT_EQ(e.line(), 8u);
   EXPECT_STREQ(e.what(), "inline.ti3:8: set 2, field 'SPEC_400': expected a number, found 'abc'");
   try {
-    read_cgats_file((kData / "missing.ti3").string());
+    read_cgats_file((kCgatsFiles / "missing.ti3").string());
     FAIL() << "no exception";
   } catch (const ParseError& missing) {
     EXPECT_EQ(missing.line(), 0u);

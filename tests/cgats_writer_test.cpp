@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "colorchecker.hpp"
+#include "file_contents.hpp"
 #include "spectral/datasets.hpp"
 #include "spectral/errors.hpp"
 #include "spectral/illuminants.hpp"
@@ -22,10 +24,8 @@
 namespace specshade {
 namespace {
 
-const MultiSpectralDistributions& colorchecker() {
-  return dataset(*builtin_sample_set_path("colorchecker")).distributions;
-}
-
+using test_support::file_contents;
+using test_support::colorchecker;
 // XYZ of the samples (perfect diffuser Y = 100) under D50, CIE 1931 2°, as computed fields.
 std::vector<CgatsComputedField> xyz_fields(const MultiSpectralDistributions& samples) {
   ColourSettings settings;
@@ -90,13 +90,6 @@ PlainTable plain_table(const std::string& text) {
   return t;
 }
 
-std::string file_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(CgatsWriter, WritesArgyllsLayout) {
   // Three samples at 400, 410, 420 nm; a quote in a name.
   Eigen::MatrixXd values(3, 2);
@@ -159,7 +152,7 @@ TEST(CgatsWriter, ColorCheckerReadsBackThroughTheCgatsReader) {
   EXPECT_TRUE(t.warnings.empty());
 
   // The computed fields are there, exactly.
-  const PlainTable plain = plain_table(file_text(path));
+  const PlainTable plain = plain_table(file_contents(path));
   ASSERT_EQ(plain.rows.size(), 24u);
   const std::size_t x = plain.column("XYZ_X");
   EXPECT_EQ(x, 2 + reference.size());  // after SAMPLE_ID, SAMPLE_NAME and the 36 bands
@@ -283,9 +276,9 @@ TEST(CgatsWriter, ArgyllSpec2cieReadsItAndAgreesOnXyz) {
   const std::string in = dir.file("ours.ti3"), out = dir.file("argyll.ti3");
   write_cgats_file(in, spectral_cgats_table(reference, options));
   const std::string command = "'" + spec2cie + "' '" + in + "' '" + out + "' > '" + dir.file("log") + "' 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << file_text(dir.file("log"));
+  ASSERT_EQ(std::system(command.c_str()), 0) << file_contents(dir.file("log"));
 
-  const PlainTable argyll = plain_table(file_text(out));
+  const PlainTable argyll = plain_table(file_contents(out));
   ASSERT_EQ(argyll.rows.size(), 24u);
   const std::size_t name = argyll.column("SAMPLE_NAME"), x = argyll.column("XYZ_X");
   EXPECT_NE(std::find(argyll.fields.begin(), argyll.fields.end(), "LAB_L"), argyll.fields.end());

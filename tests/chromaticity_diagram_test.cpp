@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "occurrences.hpp"
 #include "report/chromaticity_diagram.hpp"
 #include "report/svg_plot.hpp"
 #include "spectral/errors.hpp"
@@ -11,12 +12,7 @@
 namespace specshade {
 namespace {
 
-int count_of(const std::string& text, const std::string& what) {
-  int n = 0;
-  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
-
+using test_support::count_of;
 TEST(ChromaticityDiagram, SpectralLocusIsTheCIE1931ObserverAt1nm) {
   const auto locus = spectral_locus_xy();
   ASSERT_EQ(locus.size(), 471u);  // 360-830 nm
@@ -65,12 +61,12 @@ TEST(ChromaticityDiagram, CoincidentSamplesShareOneDotAndTheWhiteIsApart) {
   ChromaticityDiagramStyle style;
   style.white = ChromaticitySample{"D65 (white)", {0.3127, 0.3290}, ""};
   const std::string svg = svg_chromaticity_diagram(samples, ChromaticityDiagram::CIE1931_xy, style);
-  EXPECT_EQ(count_of(svg, "<title>grey_a, grey_b</title>"), 1);
-  EXPECT_EQ(count_of(svg, "<title>red</title>"), 1);
-  EXPECT_EQ(count_of(svg, "<title>D65 (white)</title>"), 1);
-  EXPECT_EQ(count_of(svg, "\">spectral locus</text>"), 1);    // legend
-  EXPECT_EQ(count_of(svg, "\">Planckian locus</text>"), 1);
-  EXPECT_EQ(count_of(svg, "<polygon"), 1);           // the locus, closed by the line of purples
+  EXPECT_EQ(count_of(svg, "<title>grey_a, grey_b</title>"), 1u);
+  EXPECT_EQ(count_of(svg, "<title>red</title>"), 1u);
+  EXPECT_EQ(count_of(svg, "<title>D65 (white)</title>"), 1u);
+  EXPECT_EQ(count_of(svg, "\">spectral locus</text>"), 1u);    // legend
+  EXPECT_EQ(count_of(svg, "\">Planckian locus</text>"), 1u);
+  EXPECT_EQ(count_of(svg, "<polygon"), 1u);           // the locus, closed by the line of purples
 }
 
 TEST(SvgPlotEqualAspect, OneUnitIsAsLongOnBothAxes) {
@@ -100,8 +96,8 @@ TEST(SvgPlotGrid, TilesPanelsInRows) {
   const std::string panel = svg_scatter_plot({{0.5, 0.5, "p", ""}}, axes);
   const std::string grid = svg_grid({panel, panel, panel}, 2);
   EXPECT_EQ(grid.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 600 400\"", 0), 0u) << grid.substr(0, 120);
-  EXPECT_EQ(count_of(grid, "<svg x=\"300\" y=\"0\""), 1);
-  EXPECT_EQ(count_of(grid, "<svg x=\"0\" y=\"200\""), 1);
+  EXPECT_EQ(count_of(grid, "<svg x=\"300\" y=\"0\""), 1u);
+  EXPECT_EQ(count_of(grid, "<svg x=\"0\" y=\"200\""), 1u);
   EXPECT_THROW(svg_grid({panel}, 0), InvalidArgument);
   EXPECT_THROW(svg_grid({"<g/>"}, 1), InvalidArgument);
 }

@@ -28,7 +28,7 @@ int run_bench_cli(std::vector<std::string> args, std::string* out_text, std::str
   return status;
 }
 
-std::string scene_file(const char* name) { return std::string(SPECSHADE_SOURCE_DIR) + "/data/scenes/" + name; }
+std::string scene_path(const char* name) { return std::string(SPECSHADE_SOURCE_DIR) + "/data/scenes/" + name; }
 
 class CliBench : public ::testing::Test {
  protected:
@@ -40,11 +40,11 @@ class CliBench : public ::testing::Test {
 TEST_F(CliBench, QuickRunReportsProgress) {
   std::string out, err;
   ASSERT_EQ(run_bench_cli({"bench", "--quick", "--sections", "scenes,figures", "--scene",
-                           scene_file("paper_colours_under_A.json"), "--json", path("quick.json")},
+                           scene_path("paper_colours_under_A.json"), "--json", path("quick.json")},
                           &out, &err),
             0)
       << err;
-  EXPECT_NE(err.find("scene " + scene_file("paper_colours_under_A.json") + " (1 of 1, at "), std::string::npos) << err;
+  EXPECT_NE(err.find("scene " + scene_path("paper_colours_under_A.json") + " (1 of 1, at "), std::string::npos) << err;
   EXPECT_NE(err.find("fig05 (1 of 9, at "), std::string::npos) << err;
   EXPECT_NE(err.find("fig13 (9 of 9, at "), std::string::npos) << err;
   EXPECT_NE(out.find("(96 x 60)"), std::string::npos) << out;  // --quick's scene size
@@ -96,7 +96,7 @@ TEST_F(CliBench, ScalingWithLightsAndImageSize) {
 
 TEST_F(CliBench, ScenesAndFiguresTablesWithPicks) {
   std::string out, err;
-  ASSERT_EQ(run_bench_cli({"bench", "--sections", "scenes,figures", "--scene", scene_file("paper_metals_under_D65_and_A.json"),
+  ASSERT_EQ(run_bench_cli({"bench", "--sections", "scenes,figures", "--scene", scene_path("paper_metals_under_D65_and_A.json"),
                            "--width", "48", "--height", "30", "--figure-tile", "16", "--repeats", "1", "--tolerance",
                            "0.001", "--tolerance", "0.1", "--json", path("bench.json"), "--report", path("report")},
                           &out, &err),
@@ -177,7 +177,7 @@ TEST_F(CliBench, BadSceneFailsBeforeTimingAndWritesNothing) {
 
 TEST_F(CliBench, RenderExactAutoAndExplain) {
   std::string out, err;
-  ASSERT_EQ(run_bench_cli({"render", scene_file("paper_translucency_under_F11.json"), "--path", "auto", "--explain", "-o",
+  ASSERT_EQ(run_bench_cli({"render", scene_path("paper_translucency_under_F11.json"), "--path", "auto", "--explain", "-o",
                            path("a.exr")},
                           &out, &err),
             0)
@@ -186,11 +186,11 @@ TEST_F(CliBench, RenderExactAutoAndExplain) {
   EXPECT_NE(err.find("products of spectra integrated once"), std::string::npos) << err;
   EXPECT_NE(err.find("T(translucent cyan filter)"), std::string::npos) << err;
   EXPECT_EQ(read_exr_rgb(path("a.exr")).image.width(), 512);
-  ASSERT_EQ(run_bench_cli({"render", scene_file("paper_colours_under_A.json"), "--path", "auto", "-o", path("b.exr")}, &out,
+  ASSERT_EQ(run_bench_cli({"render", scene_path("paper_colours_under_A.json"), "--path", "auto", "-o", path("b.exr")}, &out,
                           &err),
             0);
   EXPECT_NE(err.find("--path auto chose rgb"), std::string::npos) << err;
-  EXPECT_EQ(run_bench_cli({"render", scene_file("paper_colours_under_A.json"), "--path", "exact", "--tolerance", "0", "-o",
+  EXPECT_EQ(run_bench_cli({"render", scene_path("paper_colours_under_A.json"), "--path", "exact", "--tolerance", "0", "-o",
                            path("c.exr")},
                           &out, &err),
             2);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cli_run.hpp"
+#include "file_contents.hpp"
 #include "image/png_io.hpp"
 #include "spectral/cmfs.hpp"
 #include "temporary_directory.hpp"
@@ -21,19 +22,13 @@
 namespace specshade::cli {
 namespace {
 
+using test_support::file_contents;
 using test_support::run_cli;
 using test_support::TemporaryDirectory;
 
 struct Point {
   double x, y;
 };
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::optional<double> as_number(const std::string& text) {
   if (text.empty()) return std::nullopt;
@@ -195,7 +190,7 @@ TEST(CliPlot, SpectraSvgHasACurveAndALegendEntryPerSampleWithUnits) {
   std::vector<std::string> legend;
   for (const pugi::xpath_node& text : doc.select_nodes("//g[@class='legend']/text")) legend.push_back(text.node().text().get());
   EXPECT_EQ(legend, series_titles);
-  const std::string text = read_text(svg);
+  const std::string text = file_contents(svg);
   EXPECT_NE(text.find(">wavelength (nm)<"), std::string::npos);
   EXPECT_NE(text.find(">reflectance factor<"), std::string::npos);
   // The x axis spans the measured range, 380-730 nm for the BabelColor averages (the left
@@ -210,7 +205,7 @@ TEST(CliPlot, LightSourcesArePlottedAsRelativeSpectralPower) {
   const auto r = run_cli({"plot", "--emissive", std::string(SPECSHADE_SOURCE_DIR) + "/data/illuminants/cie_d65.csv",
                           "-o", svg});
   ASSERT_EQ(r.status, 0) << r.err;
-  const std::string text = read_text(svg);
+  const std::string text = file_contents(svg);
   EXPECT_NE(text.find(">relative spectral power (peak = 1)<"), std::string::npos);
   EXPECT_EQ(text.find(">reflectance factor<"), std::string::npos);
   pugi::xml_document doc;
@@ -258,7 +253,7 @@ TEST(CliPlotChromaticity, SpectralLocusPlanckianLocusAndWhiteAreWhereTheCIEPutsT
   EXPECT_LT(distance_to(xy->outline("Planckian locus"), bb6500), 1e-4);
   EXPECT_LT(distance_to(xy->outline("Planckian locus"), planckian_xy(2000.0)), 1e-4);
   // The samples: 24 patches, the six greys sharing one dot beside the white.
-  const std::string text = read_text(svg);
+  const std::string text = file_contents(svg);
   EXPECT_NE(text.find("<title>dark_skin</title>"), std::string::npos);
   EXPECT_NE(text.find(" more</title>"), std::string::npos);
 }
@@ -279,11 +274,11 @@ TEST(CliPlotChromaticity, UvDiagramAndBothPanels) {
   // The light's own chromaticity (no white point for lights).
   const auto d65 = uv->dot("cie_d65:D65");
   const auto d65_plain = uv->dot("D65");
-  ASSERT_TRUE(d65 || d65_plain) << read_text(svg);
+  ASSERT_TRUE(d65 || d65_plain) << file_contents(svg);
   const Point p = d65 ? *d65 : *d65_plain;
   EXPECT_NEAR(p.x, uv_prime(kD65_xy).x, 2e-4);
   EXPECT_NEAR(p.y, uv_prime(kD65_xy).y, 2e-4);
-  EXPECT_EQ(read_text(svg).find("(white)"), std::string::npos);
+  EXPECT_EQ(file_contents(svg).find("(white)"), std::string::npos);
   const auto xy = panel_titled(doc, "CIE 1931 (x, y)");
   ASSERT_TRUE(xy);
 }
@@ -293,7 +288,7 @@ TEST(CliPlot, HtmlHasThePanelsAndATableOfChromaticities) {
   const std::string html = dir.file("cc.html");
   const auto r = run_cli({"plot", "colorchecker", "--chromaticity=uv", "--illuminant", "D50", "-o", html});
   ASSERT_EQ(r.status, 0) << r.err;
-  const std::string text = read_text(html);
+  const std::string text = file_contents(html);
   std::size_t svgs = 0;
   for (std::size_t at = text.find("<svg"); at != std::string::npos; at = text.find("<svg", at + 1)) ++svgs;
   EXPECT_GE(svgs, 2u);  // spectra, u'v' (each with its nested data area)
@@ -313,7 +308,7 @@ TEST(CliPlot, ArgyllSpectraOfLightsWithTheirChromaticities) {
   const auto r = run_cli({"plot", "--emissive", "--chromaticity", data + "argyll_d50.sp",
                           data + "argyll_spotread_hires.sp", "-o", html});
   ASSERT_EQ(r.status, 0) << r.err;
-  const std::string text = read_text(html);
+  const std::string text = file_contents(html);
   EXPECT_NE(text.find("<title>argyll_d50.sp</title>"), std::string::npos);  // no directory in the name
   EXPECT_EQ(text.find("<title>" + data), std::string::npos);
   EXPECT_NE(text.find(">relative spectral power (peak = 1)<"), std::string::npos);

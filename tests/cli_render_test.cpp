@@ -15,7 +15,8 @@
 namespace specshade::cli {
 namespace {
 
-int run_cli(std::vector<std::string> args, std::string* err_text = nullptr) {
+// The exit status of the program run with args, its stderr in *err_text when given.
+int run_cli_status(std::vector<std::string> args, std::string* err_text = nullptr) {
   const auto r = test_support::run_cli(std::move(args));
   if (err_text) *err_text = r.err;
   return r.status;
@@ -36,7 +37,7 @@ class CliRender : public ::testing::Test {
 TEST_F(CliRender, RendersASceneToExrPngAndSpectralExr) {
   const std::string scene = test_scene("figure9_translucent.json");
   std::string err;
-  ASSERT_EQ(run_cli({"render", scene, "--path", "spectral", "-o", path("a.exr"), "--png", path("a.png"), "--spectral-exr",
+  ASSERT_EQ(run_cli_status({"render", scene, "--path", "spectral", "-o", path("a.exr"), "--png", path("a.png"), "--spectral-exr",
                      path("s.exr")}, &err), 0) << err;
   const auto exr = read_exr_rgb(path("a.exr"));
   EXPECT_EQ(exr.image.width(), 256);
@@ -54,12 +55,12 @@ TEST_F(CliRender, RendersASceneToExrPngAndSpectralExr) {
 
 TEST_F(CliRender, BadSceneOrOutputFailsWithoutWriting) {
   std::string err;
-  EXPECT_EQ(run_cli({"render", path("missing.json"), "-o", path("b.exr")}, &err), 1);
+  EXPECT_EQ(run_cli_status({"render", path("missing.json"), "-o", path("b.exr")}, &err), 1);
   EXPECT_NE(err.find("missing.json"), std::string::npos) << err;
   EXPECT_FALSE(std::filesystem::exists(path("b.exr")));
   const std::string scene = test_scene("minimal.json");
-  EXPECT_EQ(run_cli({"render", scene, "-o", path("no/such/dir/b.exr")}, &err), 1);
-  EXPECT_EQ(run_cli({"render", scene, "--path", "rgb", "--spectral-exr", path("s.exr"), "-o", path("b.exr")}, &err), 1);
+  EXPECT_EQ(run_cli_status({"render", scene, "-o", path("no/such/dir/b.exr")}, &err), 1);
+  EXPECT_EQ(run_cli_status({"render", scene, "--path", "rgb", "--spectral-exr", path("s.exr"), "-o", path("b.exr")}, &err), 1);
   EXPECT_NE(err.find("--spectral-exr needs --path spectral"), std::string::npos) << err;
 }
 
@@ -68,18 +69,18 @@ TEST_F(CliRender, BadSceneOrOutputFailsWithoutWriting) {
 TEST_F(CliRender, OutputNamedPngIsThePngOfTheDisplay) {
   const std::string scene = test_scene("minimal.json");
   std::string err;
-  ASSERT_EQ(run_cli({"render", scene, "--path", "rgb", "-o", path("only.png")}, &err), 0) << err;
-  ASSERT_EQ(run_cli({"render", scene, "--path", "rgb", "-o", path("b.exr"), "--png", path("b.png")}, &err), 0) << err;
+  ASSERT_EQ(run_cli_status({"render", scene, "--path", "rgb", "-o", path("only.png")}, &err), 0) << err;
+  ASSERT_EQ(run_cli_status({"render", scene, "--path", "rgb", "-o", path("b.exr"), "--png", path("b.png")}, &err), 0) << err;
   const auto only = read_png_rgb8(path("only.png"));
   const auto both = read_png_rgb8(path("b.png"));
   ASSERT_EQ(only.image.width(), both.image.width());
   EXPECT_TRUE(std::equal(only.image.data(), only.image.data() + 3 * only.image.pixel_count(), both.image.data()));
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir_.root()), std::filesystem::directory_iterator{}), 3);
   // --display paper gives other bytes than the default colorimetric display.
-  ASSERT_EQ(run_cli({"render", scene, "--path", "rgb", "-o", path("paper.png"), "--display", "paper"}, &err), 0) << err;
+  ASSERT_EQ(run_cli_status({"render", scene, "--path", "rgb", "-o", path("paper.png"), "--display", "paper"}, &err), 0) << err;
   const auto paper = read_png_rgb8(path("paper.png"));
   EXPECT_FALSE(std::equal(paper.image.data(), paper.image.data() + 3 * paper.image.pixel_count(), only.image.data()));
-  EXPECT_EQ(run_cli({"render", scene, "-o", path("x.png"), "--adopted-white", "D99"}, &err), 1);
+  EXPECT_EQ(run_cli_status({"render", scene, "-o", path("x.png"), "--adopted-white", "D99"}, &err), 1);
   EXPECT_NE(err.find("--adopted-white"), std::string::npos) << err;
   EXPECT_FALSE(std::filesystem::exists(path("x.png")));
 }
@@ -89,7 +90,7 @@ TEST_F(CliRender, OutputNamedPngIsThePngOfTheDisplay) {
 TEST_F(CliRender, CompareWritesExrsAndAdaptedMetrics) {
   const std::string scene = test_scene("minimal.json");
   std::string err;
-  ASSERT_EQ(run_cli({"compare", scene, "--report", path("report"), "--exr", path("exr"), "--json", path("m.json")}, &err), 0)
+  ASSERT_EQ(run_cli_status({"compare", scene, "--report", path("report"), "--exr", path("exr"), "--json", path("m.json")}, &err), 0)
       << err;
   for (const char* name : {"spectral.exr", "rgb.exr", "dE00_spectral_vs_rgb_absolute.exr", "dE00_spectral_vs_rgb_adapted.exr",
                            "dE00_light_assumption_absolute.exr", "dE00_light_assumption_adapted.exr",
@@ -105,7 +106,7 @@ TEST_F(CliRender, CompareWritesExrsAndAdaptedMetrics) {
 
 TEST_F(CliRender, FiguresWritesEverySheet) {
   std::string err;
-  ASSERT_EQ(run_cli({"figures", "--out", path("figs"), "--tile", "40"}, &err), 0) << err;
+  ASSERT_EQ(run_cli_status({"figures", "--out", path("figs"), "--tile", "40"}, &err), 0) << err;
   for (int n = 5; n <= 13; ++n) {
     const std::string id = (n < 10 ? "fig0" : "fig") + std::to_string(n);
     const auto png = read_png_rgb8(path("figs/" + id + ".png"));
@@ -113,7 +114,7 @@ TEST_F(CliRender, FiguresWritesEverySheet) {
     const auto exr = read_exr_rgb(path("figs/" + id + ".exr"));
     EXPECT_EQ(exr.image.width(), png.image.width()) << id;
   }
-  EXPECT_EQ(run_cli({"figures", "--out", path("figs"), "--only", "fig99"}, &err), 1);
+  EXPECT_EQ(run_cli_status({"figures", "--out", path("figs"), "--only", "fig99"}, &err), 1);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 
 #include "analysis/colorchecker_methods.hpp"
 #include "analysis/timing_spread.hpp"
+#include "colorchecker.hpp"
 #include "spectral/integration/astm_e2022.hpp"
 #include "spectral/datasets.hpp"
 #include "spectral/tristimulus.hpp"
@@ -22,10 +23,7 @@
 namespace specshade {
 namespace {
 
-const MultiSpectralDistributions& colorchecker() {
-  return dataset("reflectances/colorchecker_babelcolor_avg.csv").distributions;
-}
-
+using test_support::colorchecker;
 MethodSettings untimed() {
   MethodSettings settings;
   settings.timing_runs = 0;

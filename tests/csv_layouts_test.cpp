@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "colorchecker.hpp"
 #include "reference_tables.hpp"
 #include "spectral/datasets.hpp"
 #include "spectral/errors.hpp"
@@ -22,11 +23,7 @@
 namespace specshade {
 namespace {
 
-const MultiSpectralDistributions& colorchecker() {
-  static const auto patches = dataset("reflectances/colorchecker_babelcolor_avg.csv").distributions;
-  return patches;
-}
-
+using test_support::colorchecker;
 // Shortest round-trip form, with ',' as the decimal mark when asked.
 std::string number(double value, bool decimal_comma = false) {
   std::string text = fmt::format("{}", value);

@@ -20,9 +20,9 @@
 namespace specshade {
 namespace {
 
-const std::filesystem::path kData = std::filesystem::path(SPECSHADE_TEST_DIR) / "data";
+const std::filesystem::path kTestData = std::filesystem::path(SPECSHADE_TEST_DIR) / "data";
 
-std::string csv_path(const std::string& name) { return (kData / "csv" / name).string(); }
+std::string csv_path(const std::string& name) { return (kTestData / "csv" / name).string(); }
 
 // The first rows of N. Ohta's dark skin and light skin (data/reflectances/colorchecker_ohta.csv),
 // every 20 nm from 380 nm, which the files in tests/data/csv/ hold.
@@ -133,7 +133,7 @@ TEST(CsvReader, NonFiniteAndOutOfRangeCells) {
 }
 
 TEST(CsvReader, NonexistentFile) {
-  const std::string path = (kData / "csv" / "no_such_file.csv").string();
+  const std::string path = (kTestData / "csv" / "no_such_file.csv").string();
   try {
     read_spectral_csv_file(path);
     FAIL() << "no exception";
@@ -144,7 +144,7 @@ TEST(CsvReader, NonexistentFile) {
   }
   // A directory is not a file to read (read_text_file of text_input.hpp).
   try {
-    read_spectral_csv_file((kData / "csv").string());
+    read_spectral_csv_file((kTestData / "csv").string());
     FAIL() << "no exception for a directory";
   } catch (const ParseError& e) {
     EXPECT_EQ(e.message(), "cannot open file for reading");
@@ -177,16 +177,16 @@ TEST(SpectralFile, ReadsCsvAndCgatsFiles) {
   EXPECT_FALSE(csv.metadata_value("format").has_value());
   const SpectralTable tsv = read_spectral_file(csv_path("tab_separated.tsv"));  // unknown extension: content
   EXPECT_EQ(tsv.distributions.channel_count(), 2u);
-  const SpectralTable i1 = read_spectral_file((kData / "cgats" / "i1profiler_export.txt").string());
+  const SpectralTable i1 = read_spectral_file((kTestData / "cgats" / "i1profiler_export.txt").string());
   EXPECT_EQ(i1.metadata_value("format"), "cgats");
   EXPECT_EQ(i1.distributions.channel_count(), 6u);
-  const SpectralTable sp = read_spectral_file((kData / "cgats" / "argyll_d50.sp").string());
+  const SpectralTable sp = read_spectral_file((kTestData / "cgats" / "argyll_d50.sp").string());
   EXPECT_EQ(sp.metadata_value("format"), "cgats");
   EXPECT_EQ(sp.distributions.size(), 107u);
 }
 
 TEST(SpectralFile, UnreadablePathsCannotBeOpened) {
-  for (const std::filesystem::path& path : {kData / "no_such_file.sp", kData / "no_such_dir" / "x.csv", kData / "csv"}) {
+  for (const std::filesystem::path& path : {kTestData / "no_such_file.sp", kTestData / "no_such_dir" / "x.csv", kTestData / "csv"}) {
     try {
       read_spectral_file(path.string());
       ADD_FAILURE() << path << ": no exception";
@@ -202,7 +202,7 @@ TEST(SpectralFile, UnreadablePathsCannotBeOpened) {
 // and i1Profiler exports) is listed in expected_messages.txt with the line and a substring of
 // the message its ParseError must carry. Adding a case is adding a file and a line.
 TEST(SpectralFile, MalformedFilesThrowTheirExpectedMessage) {
-  const std::filesystem::path dir = kData / "malformed";
+  const std::filesystem::path dir = kTestData / "malformed";
   test_support::expect_every_malformed_input_rejected(
       dir, [](const std::string& path) { return std::to_string(read_spectral_file(path).distributions.channel_count()) + " channels"; }, 40u);
 }

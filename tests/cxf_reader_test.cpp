@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "colorchecker.hpp"
 #include "spectral/datasets.hpp"
 #include "spectral/errors.hpp"
 #include "spectral/illuminants.hpp"
@@ -22,10 +23,7 @@
 namespace specshade {
 namespace {
 
-const MultiSpectralDistributions& colorchecker() {
-  return dataset(*builtin_sample_set_path("colorchecker")).distributions;
-}
-
+using test_support::colorchecker;
 std::string xml_escaped(const std::string& s) {
   std::string out;
   for (char c : s) {
@@ -115,7 +113,7 @@ std::string small_cxf(const std::string& objects, const std::string& wavelength_
          "</cc:CxF>\n";
 }
 
-ParseError parse_error(std::string_view text) {
+ParseError cxf_parse_error(std::string_view text) {
   try {
     const SpectralTable t = read_cxf_text(text, "inline.cxf");
     ADD_FAILURE() << "no ParseError; read " << t.distributions.channel_count() << " spectra from\n" << text;
@@ -126,7 +124,7 @@ ParseError parse_error(std::string_view text) {
 }
 
 void expect_error(std::string_view text, std::size_t line, const std::string& message) {
-  const ParseError e = parse_error(text);
+  const ParseError e = cxf_parse_error(text);
   EXPECT_EQ(e.file(), "inline.cxf");
   EXPECT_EQ(e.line(), line) << e.what();
   EXPECT_NE(e.message().find(message), std::string::npos) << "message\n  " << e.message() << "\nlacks\n  " << message;

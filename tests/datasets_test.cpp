@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "file_contents.hpp"
 #include "spectral/cmfs.hpp"
 #include "spectral/datasets.hpp"
 #include "spectral/errors.hpp"
@@ -14,13 +15,7 @@
 namespace specshade {
 namespace {
 
-std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
+using test_support::file_contents;
 TEST(Datasets, EmbeddedEqualsFilesInData) {
   const std::filesystem::path data = std::filesystem::path(SPECSHADE_SOURCE_DIR) / "data";
   std::size_t on_disk = 0;
@@ -28,7 +23,7 @@ TEST(Datasets, EmbeddedEqualsFilesInData) {
     if (entry.path().extension() != ".csv") continue;
     ++on_disk;
     const std::string relative = std::filesystem::relative(entry.path(), data).generic_string();
-    EXPECT_EQ(dataset_text(relative), read_file(entry.path())) << relative;
+    EXPECT_EQ(dataset_text(relative), file_contents(entry.path())) << relative;
   }
   EXPECT_EQ(data_file_paths().size(), on_disk);
   EXPECT_GT(on_disk, 40u);

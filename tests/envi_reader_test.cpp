@@ -43,9 +43,9 @@ double tolerance(const CubeFormat& f) {
   }
 }
 
-using Case = std::tuple<EnviInterleave, EnviDataType, bool>;
+using EnviRoundTripCase = std::tuple<EnviInterleave, EnviDataType, bool>;
 
-class EnviRoundTrip : public ::testing::TestWithParam<Case> {};
+class EnviRoundTrip : public ::testing::TestWithParam<EnviRoundTripCase> {};
 
 TEST_P(EnviRoundTrip, ChartReadsBackToTheTypesPrecision) {
   const auto [interleave, type, big_endian] = GetParam();
@@ -90,7 +90,7 @@ TEST_P(EnviRoundTrip, ChartReadsBackToTheTypesPrecision) {
   }
 }
 
-std::string case_name(const ::testing::TestParamInfo<Case>& param_info) {
+std::string case_name(const ::testing::TestParamInfo<EnviRoundTripCase>& param_info) {
   const EnviInterleave il = std::get<0>(param_info.param);
   const EnviDataType type = std::get<1>(param_info.param);
   return to_string(il) + "_type" + std::to_string(static_cast<int>(type)) + (std::get<2>(param_info.param) ? "_big" : "_little");

@@ -10,6 +10,7 @@
 
 #include "analysis/colour_error.hpp"
 #include "analysis/error_statistics.hpp"
+#include "paper_scenes.hpp"
 #include "shading/render/exact_terms.hpp"
 #include "shading/render/fresnel_integral_table.hpp"
 #include "shading/models/metal_ior.hpp"
@@ -22,13 +23,7 @@
 namespace specshade {
 namespace {
 
-Scene paper_scene(const std::string& name, int width = 256, int height = 160) {
-  Scene s = read_scene_file((std::filesystem::path(SPECSHADE_SOURCE_DIR) / "data" / "scenes" / name).string());
-  s.width = width;
-  s.height = height;
-  return s;
-}
-
+using test_support::paper_scene;
 // The brute-force reference: the spectral path on 1 nm over the scene's range.
 Render brute_force_1nm(Scene scene) {
   scene.wavelengths.interval_nm = 1.0;
@@ -50,7 +45,7 @@ Render exact(const Scene& scene, double tolerance = 1e-3) {
 TEST(ExactPath, MatchesOneNanometreBruteForceOnThePaperScenes) {
   for (const char* name : {"paper_metals_under_D65_and_A.json", "paper_translucency_under_F11.json",
                            "paper_colours_under_A.json"}) {
-    const Scene scene = paper_scene(name);
+    const Scene scene = paper_scene(name, 256, 160);
     const Render reference = brute_force_1nm(scene);
     const Render x = exact(scene);
     const ErrorStatistics e = delta_E00(reference, x);
@@ -142,8 +137,8 @@ TEST(ExactPath, SchlickOnTheRGBPathIsExactAndAutoTakesIt) {
   EXPECT_TRUE(std::holds_alternative<RGBPath>(automatic_path(scene)));
   for (auto& o : scene.objects) o.model.metal.fresnel = FresnelModel::ExactConductor;
   EXPECT_TRUE(std::holds_alternative<ExactPath>(automatic_path(scene)));
-  EXPECT_TRUE(std::holds_alternative<RGBPath>(automatic_path(paper_scene("paper_colours_under_A.json"))));
-  EXPECT_TRUE(std::holds_alternative<ExactPath>(automatic_path(paper_scene("paper_translucency_under_F11.json"))));
+  EXPECT_TRUE(std::holds_alternative<RGBPath>(automatic_path(paper_scene("paper_colours_under_A.json", 256, 160))));
+  EXPECT_TRUE(std::holds_alternative<ExactPath>(automatic_path(paper_scene("paper_translucency_under_F11.json", 256, 160))));
 }
 
 // The other samplings of the spectral path: hero wavelengths are unbiased for the 1 nm sum

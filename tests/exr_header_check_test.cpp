@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "file_contents.hpp"
 #include "image/exr_header_check.hpp"
 #include "image/exr_io.hpp"
 #include "spectral/errors.hpp"
@@ -32,6 +33,7 @@
 namespace specshade {
 namespace {
 
+using test_support::file_contents;
 namespace fs = std::filesystem;
 
 class ExrHeaderCheck : public ::testing::Test {
@@ -39,11 +41,6 @@ class ExrHeaderCheck : public ::testing::Test {
   std::string file(const std::string& name) const { return dir_.file(name); }
   test_support::TemporaryDirectory dir_;
 };
-
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
 
 void write_bytes(const std::string& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
@@ -251,7 +248,7 @@ TEST_F(ExrHeaderCheck, MultiPartFilesAndLegitimateVariableSizeAttributesRead) {
 std::string small_rgb(const std::string& path) {
   ImageRGB image(4, 20, Eigen::Array3f(0.1f, 0.2f, 0.3f));
   write_exr_rgb(path, image, ExrPixelType::Float, Chromaticities::rec709());
-  return read_bytes(path);
+  return file_contents(path);
 }
 
 TEST_F(ExrHeaderCheck, AttributeSizesBeyondTheFileAreRejectedForEveryKind) {
@@ -369,7 +366,7 @@ TEST_F(ExrHeaderCheck, TheBudgetCountsWholeChunks) {
   for (int i = 0; i < 65; ++i) wavelengths.push_back(400 + i);
   const std::string path = file("wide.exr");
   write_spectral_exr(path, SpectralImage(1, 1, wavelengths));
-  std::string bytes = read_bytes(path);
+  std::string bytes = file_contents(path);
   bytes[attribute_value(bytes, "compression", "compression")] = 9;  // DWAB
   put_int32(bytes, attribute_value(bytes, "dataWindow", "box2i") + 8, 16383);  // x max
   write_bytes(path, bytes);

@@ -2,6 +2,7 @@
 // values, eq. (19) and its inverse, Schlick, the model switch, and every degenerate limit;
 // then the measured metal indices by name and their normal-incidence reflectance against the
 // values tabulated in the data README (n and k interpolated linearly there).
+#include "numeric_constants.hpp"
 #include "shading/models/fresnel.hpp"
 
 #include <gtest/gtest.h>
@@ -28,9 +29,9 @@
 namespace specshade {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using test_support::kInf;
+using test_support::kNaN;
+using test_support::kPi;
 
 const std::vector<FresnelModel> kModels = {FresnelModel::NormalIncidence, FresnelModel::CookTorranceFromR,
                                            FresnelModel::ExactConductor, FresnelModel::Schlick};

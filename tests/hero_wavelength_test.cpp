@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "cie1931_observer.hpp"
 #include "spectral/cmfs.hpp"
 #include "spectral/datasets.hpp"
 #include "spectral/errors.hpp"
@@ -19,8 +20,8 @@
 namespace specshade {
 namespace {
 
-const Eigen::RowVector3d kY(0.0, 1.0, 0.0);
-const MultiSpectralDistributions& xyz() { return cmfs_XYZ(Observer::CIE1931_2deg); }
+using test_support::kY;
+using test_support::xyz;
 
 // A smooth product spectrum on 380-780 nm: ColorChecker "orange" under D65, tabulated at 1 nm
 // and looked up linearly (as colorchecker_methods does).

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "file_contents.hpp"
 #include "image/atomic_write.hpp"
 #include "image/exr_io.hpp"
 #include "image/image.hpp"
@@ -28,14 +29,10 @@
 namespace specshade {
 namespace {
 
+using test_support::file_contents;
 namespace fs = std::filesystem;
 
 using TempDir = test_support::TemporaryDirectory;
-
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
 
 template <typename F>
 void expect_error_naming(F&& f, const std::string& path, const std::string& fragment = "") {
@@ -210,7 +207,7 @@ TEST(ImageIoExr, FloatRoundTripIsExactWithChromaticities) {
   expect_float_equal(back.chromaticities.blue_xy, c.blue_xy, "blue");
   expect_float_equal(back.chromaticities.white_xy, c.white_xy, "white");
 
-  const RawExrHeader header = parse_exr_header(read_bytes(path));
+  const RawExrHeader header = parse_exr_header(file_contents(path));
   EXPECT_EQ(header.channel_names, (std::vector<std::string>{"B", "G", "R"}));
   EXPECT_EQ(header.channel_types, (std::vector<int>{2, 2, 2}));
   EXPECT_EQ(header.attribute_names.count("chromaticities"), 1u);
@@ -238,7 +235,7 @@ TEST(ImageIoExr, HalfRoundTripWithinHalfPrecision) {
   EXPECT_TRUE((back.image.at(2, 1) == Eigen::Array3f(65504.0f, -65504.0f, 65504.0f)).all());
   expect_float_equal(back.chromaticities.red_xy, Chromaticities::rec709().red_xy, "red");
   expect_float_equal(back.chromaticities.white_xy, Chromaticities::rec709().white_xy, "white");
-  const RawExrHeader header = parse_exr_header(read_bytes(path));
+  const RawExrHeader header = parse_exr_header(file_contents(path));
   EXPECT_EQ(header.channel_types, (std::vector<int>{1, 1, 1}));
 }
 
@@ -297,7 +294,7 @@ TEST(ImageIoSpectralExr, RoundTripWithLayoutAttributesAndPreview) {
   const ImageRGB preview = random_image(9, 5, 0.0f, 1.0f, 4);
   write_spectral_exr(path, image, preview, Chromaticities::rec709());
 
-  const RawExrHeader header = parse_exr_header(read_bytes(path));
+  const RawExrHeader header = parse_exr_header(file_contents(path));
   EXPECT_EQ(header.string_attributes.at("spectralLayoutVersion"), "1.0");
   EXPECT_EQ(header.string_attributes.at("emissiveUnits"), "W.m^-2.sr^-1");
   std::set<std::string> names(header.channel_names.begin(), header.channel_names.end());
@@ -322,7 +319,7 @@ TEST(ImageIoSpectralExr, HalfSpectralAndWithoutPreview) {
   image.fill(0.3f);
   image.value(2, 1, 0) = 123.456f;
   write_spectral_exr(path, image, ExrPixelType::Half);
-  const RawExrHeader header = parse_exr_header(read_bytes(path));
+  const RawExrHeader header = parse_exr_header(file_contents(path));
   EXPECT_EQ(header.channel_names, (std::vector<std::string>{"S0.400,250000nm", "S0.500,000000nm", "S0.600,000000nm"}));
   EXPECT_EQ(header.channel_types, (std::vector<int>{1, 1, 1}));
   EXPECT_EQ(header.attribute_names.count("chromaticities"), 0u);
@@ -366,7 +363,7 @@ TEST(ImageIoPng, RoundTripBytesTextAndSrgbChunk) {
   EXPECT_EQ(back.image.bytes(), rgb);
   EXPECT_EQ(back.text, options.text);
   EXPECT_TRUE(back.has_srgb_chunk);
-  const std::string bytes = read_bytes(path);
+  const std::string bytes = file_contents(path);
   EXPECT_NE(bytes.find("sRGB"), std::string::npos);
   EXPECT_NE(bytes.find(std::string("tEXtSoftware\0specshade", 22)), std::string::npos);
   EXPECT_NE(bytes.find("iTXtComment"), std::string::npos);
@@ -412,7 +409,7 @@ TEST(ImageIoPng, ReadErrorsNameThePath) {
   std::mt19937 rng(6);
   for (auto& b : rgb) b = static_cast<std::uint8_t>(rng() & 0xFF);
   write_png_rgb8(good, Image8(64, 64, rgb));
-  const std::string bytes = read_bytes(good);
+  const std::string bytes = file_contents(good);
   const std::string cut = dir.file("cut.png");
   std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
   expect_error_naming([&] { read_png_rgb8(cut); }, cut, "malformed PNG");
@@ -488,7 +485,7 @@ TEST(ImageIoAtomic, FailedWriteLeavesTheEarlierFileByteIdentical) {
   write_png_rgb8(png, Image8(1, 1, {10, 20, 30}), {{{"Software", "specshade"}}, false});
   write_exr_rgb(exr, ImageRGB(2, 2, Eigen::Array3f(0.5f, 0.25f, 1.0f)), ExrPixelType::Half, Chromaticities::rec709());
   write_spectral_exr(spectral, SpectralImage(2, 2, {500, 600}));
-  const std::string png_before = read_bytes(png), exr_before = read_bytes(exr), spectral_before = read_bytes(spectral);
+  const std::string png_before = file_contents(png), exr_before = file_contents(exr), spectral_before = file_contents(spectral);
   ASSERT_LT(std::max({png_before.size(), exr_before.size(), spectral_before.size()}), 2048u);
 
   // Big, incompressible replacements that cannot be written within the size limit: the
@@ -505,9 +502,9 @@ TEST(ImageIoAtomic, FailedWriteLeavesTheEarlierFileByteIdentical) {
     expect_error_naming([&] { write_exr_rgb(exr, big, ExrPixelType::Float, Chromaticities::rec709()); }, exr);
     expect_error_naming([&] { write_spectral_exr(spectral, big_spectral); }, spectral);
   }
-  EXPECT_EQ(read_bytes(png), png_before);
-  EXPECT_EQ(read_bytes(exr), exr_before);
-  EXPECT_EQ(read_bytes(spectral), spectral_before);
+  EXPECT_EQ(file_contents(png), png_before);
+  EXPECT_EQ(file_contents(exr), exr_before);
+  EXPECT_EQ(file_contents(spectral), spectral_before);
   EXPECT_EQ(dir.entries(), (std::set<std::string>{"out.exr", "out.png", "spectral.exr"}));  // no temporaries
   // And without the limit the same writes succeed and replace the files.
   write_png_rgb8(png, Image8(200, 200, noise));
@@ -527,10 +524,10 @@ TEST(ImageIoAtomic, WriterDiscardsTheTemporaryWithoutCommit) {
     EXPECT_EQ(fs::path(writer.temporary_path()).parent_path(), fs::path(path).parent_path());
     EXPECT_EQ(dir.entries().size(), 2u);  // the target and the hidden temporary
   }
-  EXPECT_EQ(read_bytes(path), "first");
+  EXPECT_EQ(file_contents(path), "first");
   EXPECT_EQ(dir.entries(), (std::set<std::string>{"kept.txt"}));
   write_file_atomically(path, "third");
-  EXPECT_EQ(read_bytes(path), "third");
+  EXPECT_EQ(file_contents(path), "third");
 }
 
 }  // namespace

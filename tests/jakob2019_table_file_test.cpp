@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cli_run.hpp"
+#include "file_contents.hpp"
 #include "spectral/datasets.hpp"
 #include "spectral/errors.hpp"
 #include "spectral/upsampling/jakob2019.hpp"
@@ -24,13 +25,7 @@
 namespace specshade {
 namespace {
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
+using test_support::file_contents;
 // Regenerating the sRGB table with the command its file names reproduces the shipped file:
 // byte for byte with the compiler and machine that made it; to 1e-6 relative in every
 // coefficient elsewhere (another compiler may round the fit's arithmetic differently). One of
@@ -40,7 +35,7 @@ TEST(SpectralUpsampling, Jakob2019RegeneratedSrgbTableReproducesTheShippedFile) 
   const std::string path = dir.file("jakob2019_srgb.csv");
   const auto run = test_support::run_cli({"upsample", "--write-jakob-table", "srgb", path});
   ASSERT_EQ(run.status, 0) << run.err;
-  const std::string regenerated = read_file(path);
+  const std::string regenerated = file_contents(path);
   const std::string_view shipped = dataset_text(jakob2019_table_path("srgb"));
   const UpsamplingSpace& space = upsampling_space("srgb");
   const Jakob2019Table fitted = read_jakob2019_table(regenerated, path, space);

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <vector>
 
+#include "cie1931_observer.hpp"
+#include "colorchecker.hpp"
 #include "spectral/cmfs.hpp"
 #include "spectral/datasets.hpp"
 #include "spectral/errors.hpp"
@@ -16,13 +18,10 @@
 namespace specshade {
 namespace {
 
-const Eigen::RowVector3d kY(0.0, 1.0, 0.0);
-const MultiSpectralDistributions& xyz() { return cmfs_XYZ(Observer::CIE1931_2deg); }
+using test_support::kY;
+using test_support::xyz;
+using test_support::colorchecker;
 const MultiSpectralDistributions& tcs() { return dataset("reflectances/cie_cri_tcs.csv").distributions; }
-const MultiSpectralDistributions& colorchecker() {
-  return dataset("reflectances/colorchecker_babelcolor_avg.csv").distributions;
-}
-
 Eigen::VectorXd on(const SpectralDistribution& sd, const SpectralShape& shape) {
   const auto v = sd.sample(shape.wavelengths_nm());
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));

@@ -1,6 +1,7 @@
 // The microfacet terms of the metal model: the eq. (17) Beckmann lobe and the eq. (13)
 // two-lobe mix, the eq. (14) constraint, eq. (18) geometric attenuation and G/(N·V) — hand
 // computations, the normalisation of D, and the degenerate limits.
+#include "numeric_constants.hpp"
 #include "shading/models/microfacet.hpp"
 
 #include <gtest/gtest.h>
@@ -16,9 +17,9 @@
 namespace specshade {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using test_support::kInf;
+using test_support::kNaN;
+using test_support::kPi;
 
 double deg(double degrees) { return degrees * kPi / 180.0; }
 

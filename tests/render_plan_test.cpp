@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "paper_scenes.hpp"
 #include "shading/render/render_plan.hpp"
 #include "shading/render/renderer.hpp"
 #include "shading/scene/scene_json.hpp"
@@ -13,15 +14,9 @@
 namespace specshade {
 namespace {
 
-Scene paper_scene(const std::string& name) {
-  Scene s = read_scene_file((std::filesystem::path(SPECSHADE_SOURCE_DIR) / "data" / "scenes" / name).string());
-  s.width = 128;
-  s.height = 80;
-  return s;
-}
-
+using test_support::paper_scene;
 TEST(RenderPlan, SkipsLightsOfWeightZeroAndBehindEveryVisiblePoint) {
-  Scene scene = paper_scene("paper_colours_under_A.json");
+  Scene scene = paper_scene("paper_colours_under_A.json", 128, 80);
   scene.lights.push_back({Eigen::Vector3d(0, 0, -1), "D65", illuminant("D65"), 1.0});  // from behind
   scene.lights.push_back({Eigen::Vector3d(1, 0, 1), "F11", illuminant("F11"), 0.0});   // weight 0
   const RenderPlan plan = plan_render(scene);
@@ -43,7 +38,7 @@ TEST(RenderPlan, SkipsLightsOfWeightZeroAndBehindEveryVisiblePoint) {
 }
 
 TEST(RenderPlan, CoverageChainsFiltersAndHighlights) {
-  const Scene scene = paper_scene("paper_translucency_under_F11.json");
+  const Scene scene = paper_scene("paper_translucency_under_F11.json", 128, 80);
   const RenderPlan plan = plan_render(scene);
   EXPECT_EQ(plan.pixels, 128u * 80u);
   EXPECT_EQ(plan.covered_pixels, plan.pixels);  // the wall fills the frame
@@ -70,7 +65,7 @@ TEST(RenderPlan, CoverageChainsFiltersAndHighlights) {
 // --explain prints) does not depend on their number.
 TEST(RenderPlan, SameOnAnyNumberOfThreads) {
   for (const char* name : {"paper_translucency_under_F11.json", "paper_metals_under_D65_and_A.json"}) {
-    Scene scene = paper_scene(name);
+    Scene scene = paper_scene(name, 128, 80);
     scene.height = 37;  // rows not a multiple of the thread counts
     const RenderPlan one = plan_render(scene, 1);
     for (int threads : {2, 3, 7}) {
@@ -91,7 +86,7 @@ TEST(RenderPlan, SameOnAnyNumberOfThreads) {
 }
 
 TEST(RenderPlan, InvisibleObjectsAreSkipped) {
-  Scene scene = paper_scene("paper_colours_under_A.json");
+  Scene scene = paper_scene("paper_colours_under_A.json", 128, 80);
   scene.objects[1].shape = Sphere{Eigen::Vector3d(100, 0, 0), 1.0};  // outside the frame
   const RenderPlan plan = plan_render(scene);
   EXPECT_FALSE(plan.objects[1].visible);

@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "numeric_constants.hpp"
+#include "occurrences.hpp"
 #include "report/base64.hpp"
 #include "analysis/colour_error.hpp"
 #include "analysis/error_statistics.hpp"
@@ -35,10 +37,11 @@
 namespace specshade {
 namespace {
 
+using test_support::count_of;
+using test_support::kInf;
+using test_support::kNaN;
 namespace fs = std::filesystem;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // ---- a tiny XML well-formedness check: balanced tags, quoted attributes, valid entities ----
 
@@ -137,12 +140,6 @@ std::string xml_problem(const std::string& text) {
   if (!open.empty()) return "<" + open.back() + "> is not closed";
   if (roots != 1) return std::to_string(roots) + " root elements";
   return "";
-}
-
-std::size_t count_of(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
-  return n;
 }
 
 // The points attribute of each <polyline>.

@@ -6,6 +6,7 @@
 #include <random>
 #include <thread>
 
+#include "colorchecker.hpp"
 #include "spectral/datasets.hpp"
 #include "spectral/errors.hpp"
 #include "spectral/illuminants.hpp"
@@ -16,10 +17,7 @@
 namespace specshade {
 namespace {
 
-const MultiSpectralDistributions& colorchecker() {
-  return dataset(*builtin_sample_set_path("colorchecker")).distributions;
-}
-
+using test_support::colorchecker;
 TristimulusWeightsKey colorchecker_key() {
   TristimulusWeightsKey key;  // D65, CIE 1931 2°, ASTM E308, 360-780 nm at 5 nm: `specshade colour`
   key.illuminant_name = "D65";

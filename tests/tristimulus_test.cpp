@@ -3,6 +3,7 @@
 // batch conversion against one sample at a time, and the errors.
 #include <gtest/gtest.h>
 
+#include "expect_eigen.hpp"
 #include "reference_tables.hpp"
 
 #include <cmath>
@@ -21,9 +22,9 @@
 namespace specshade {
 namespace {
 
+using test_support::max_abs;
 using test_support::read_reference;
 
-double max_abs(const Eigen::MatrixXd& m) { return m.cwiseAbs().maxCoeff(); }
 
 const SpectralShape kShape380_780_5{380, 780, 5};
 

@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "cie1931_observer.hpp"
 #include "spectral/cmfs.hpp"
 #include "spectral/datasets.hpp"
 #include "spectral/errors.hpp"
@@ -22,8 +23,8 @@
 namespace specshade {
 namespace {
 
-const Eigen::RowVector3d kY(0.0, 1.0, 0.0);
-const MultiSpectralDistributions& xyz() { return cmfs_XYZ(Observer::CIE1931_2deg); }
+using test_support::kY;
+using test_support::xyz;
 
 // p(t) = Σ a_i t^i with t = (λ - 580) / 200, evaluated by Horner.
 double polynomial(const std::vector<double>& a, double wavelength_nm) {
