@@ -16,6 +16,20 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND CMAKE_CXX_FLAGS_RELEASE STREQUA
   set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Flags used by the CXX compiler during RELEASE builds." FORCE)
 endif()
 
+# Unity builds (CMake's UNITY_BUILD: each target's sources #included 8 at a time into one
+# translation unit) unless -DCMAKE_UNITY_BUILD=OFF: the headers every file includes (Eigen,
+# fmt, the standard library, GoogleTest) are parsed and their templates instantiated once per
+# batch instead of once per file. Measured from scratch on the 2-core CI machine against file
+# by file (the commands in their two groups, cli/CMakeLists.txt): the Release build of
+# everything (tests, benchmarks, Python module) in 3 min 13 s instead of 6 min 37 s (CPU 361 s
+# instead of 723 s), the sanitizer build of .ci/sanitizers in 6 min 48 s instead of 9 min 36 s
+# (CPU 689 s instead of 1083 s). Names in the anonymous namespaces of one target's sources
+# must therefore differ (shared helpers live in headers). Editing one file recompiles its
+# batch: -DCMAKE_UNITY_BUILD=OFF compiles file by file.
+if(NOT DEFINED CMAKE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+endif()
+
 option(SPECSHADE_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(SPECSHADE_BUILD_BENCHMARKS "Build the Google Benchmark targets" ${PROJECT_IS_TOP_LEVEL})
 option(SPECSHADE_BUILD_CLI "Build the specshade command-line program" ON)

@@ -12,12 +12,12 @@ target_link_libraries(specshade_cli PUBLIC specshade::report CLI11::CLI11 PRIVAT
 
 # Compile time: every file that includes CLI11 (header-only, 2.1 has no precompiled mode)
 # compiles its ~100 KB of code again, ~20 s of a file's time at -O3 (~25 s under ASan); a
-# precompiled header saves only the parsing. So the commands are compiled as two unity sources
-# (the files of one group #included into one translation unit): CLI11 is compiled twice, once
-# per core on this project's 2-core machines, instead of once per file. The groups are of
-# about equal size; a new file not named here compiles on its own. Names in the files'
+# precompiled header saves only the parsing. So the commands' unity sources (CMAKE_UNITY_BUILD,
+# on by default, CMakeLists.txt) are two groups instead of batches of 8: CLI11 is compiled
+# twice, once per core on this project's 2-core machines, instead of once per batch. The groups
+# are of about equal size; a new file not named here compiles on its own. Names in the files'
 # anonymous namespaces must differ across a group.
-set_target_properties(specshade_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+set_target_properties(specshade_cli PROPERTIES UNITY_BUILD_MODE GROUP)
 set_source_files_properties(bench_command.cpp colour_command.cpp colour_options.cpp csv_output.cpp datasets_command.cpp delta_e_command.cpp
                             display_options.cpp light_command.cpp output_paths.cpp
                             run.cpp spectral_inputs.cpp PROPERTIES UNITY_GROUP commands_1)

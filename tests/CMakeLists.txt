@@ -11,7 +11,8 @@ target_compile_definitions(specshade_tests PRIVATE
   SPECSHADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SPECSHADE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 # GoogleTest, Eigen and the standard headers most tests include, parsed once instead of in
-# each of the ~45 files (measured: ~3 s less per file, 12 s for the header itself).
+# each unity batch (or each file with -DCMAKE_UNITY_BUILD=OFF; measured file by file: ~3 s
+# less per file, 12 s for the header itself).
 target_precompile_headers(specshade_tests PRIVATE
   <gtest/gtest.h> <Eigen/Core> <algorithm> <cmath> <filesystem> <fstream> <sstream> <string> <vector>)
 gtest_discover_tests(specshade_tests DISCOVERY_TIMEOUT 60)
