@@ -28,7 +28,9 @@ int run_bench_cli(std::vector<std::string> args, std::string* out_text, std::str
   return status;
 }
 
-std::string scene_path(const char* name) { return std::string(SPECSHADE_SOURCE_DIR) + "/data/scenes/" + name; }
+std::string scene_path(const char* name) {
+  return (std::filesystem::path(SPECSHADE_SOURCE_DIR) / "data" / "scenes" / name).string();
+}
 
 class CliBench : public ::testing::Test {
  protected:

@@ -275,8 +275,9 @@ TEST(MicrofacetAttenuation, OverCosViewAndGAgree) {
     const double over = attenuation_over_cos_view(geometry);
     ASSERT_TRUE(std::isfinite(over));
     ASSERT_GE(over, 0.0);
-    if (geometry.lit && geometry.has_half_vector && geometry.cos_view > 1e-3)
+    if (geometry.lit && geometry.has_half_vector && geometry.cos_view > 1e-3) {
       EXPECT_NEAR(over, std::max(0.0, attenuation_by_hand(kNormal, L, V)) / geometry.cos_view, 1e-12 * std::max(1.0, over));
+    }
   }
 }
 
