@@ -33,14 +33,30 @@ std::string errno_text() { return errno != 0 ? std::strerror(errno) : "I/O error
 }  // namespace
 
 AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)) {
-  const fs::path target(path_);
+  fs::path target(path_);
   if (target.filename().empty()) throw Error(path_ + ": cannot write: the path names no file");
-  const fs::path directory = target.has_parent_path() ? target.parent_path() : fs::path(".");
   std::error_code ec;
+  const fs::file_status status = fs::status(target, ec);  // of what a symbolic link names
+  if (fs::is_directory(status)) throw Error(path_ + ": cannot write: it is a directory");
+  if (fs::exists(status) && !fs::is_regular_file(status)) {
+    // A device, pipe or socket (/dev/null, /dev/stdout, a named pipe) is written in place:
+    // renaming a file over it would put a regular file where the device or pipe was.
+    writes_in_place_ = true;
+    errno = 0;
+    out_.open(path_, std::ios::binary | std::ios::trunc);
+    if (!out_) throw Error(path_ + ": cannot write: " + errno_text());
+    return;
+  }
+  // A symbolic link stays: the file it names is the one replaced.
+  if (fs::is_symlink(fs::symlink_status(target, ec))) {
+    const fs::path named = fs::weakly_canonical(target, ec);
+    if (!ec) target = named;
+  }
+  const fs::path directory = target.has_parent_path() ? target.parent_path() : fs::path(".");
   if (!fs::is_directory(directory, ec))
     throw Error(path_ + ": cannot write: directory '" + directory.string() + "' does not exist");
-  if (fs::is_directory(target, ec)) throw Error(path_ + ": cannot write: it is a directory");
   temporary_ = (directory / temporary_name(target)).string();
+  target_ = target.string();
   errno = 0;
   out_.open(temporary_, std::ios::binary | std::ios::trunc);
   if (!out_) {
@@ -75,8 +91,12 @@ void AtomicFileWriter::commit() {
     discard();
     throw Error(path_ + ": write failed on close: " + reason);
   }
+  if (writes_in_place_) {
+    committed_ = true;
+    return;
+  }
   std::error_code ec;
-  fs::rename(temporary_, path_, ec);
+  fs::rename(temporary_, target_, ec);
   if (ec) {
     discard();
     throw Error(path_ + ": cannot replace the file: " + ec.message());

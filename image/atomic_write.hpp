@@ -5,6 +5,9 @@
 // complete and flushed. On any failure the temporary file is removed and an earlier file at
 // the target path is left byte-identical.
 // Every writer of the engine and of the CLI (images, CSV, JSON, HTML) goes through it.
+// A path naming a symbolic link replaces the file the link names (the link stays); a path
+// naming a device, pipe or socket (/dev/null, /dev/stdout, a named pipe) is written in place,
+// as there is no file to keep whole.
 
 #include <fstream>
 #include <string>
@@ -25,7 +28,7 @@ class AtomicFileWriter {
 
   std::ofstream& stream() { return out_; }
   const std::string& path() const { return path_; }
-  const std::string& temporary_path() const { return temporary_; }
+  const std::string& temporary_path() const { return temporary_; }  // empty when writing in place
 
   // Flushes, closes and renames. Throws Error (after removing the temporary) on failure.
   void commit();
@@ -34,7 +37,9 @@ class AtomicFileWriter {
   void discard() noexcept;
 
   std::string path_;
-  std::string temporary_;
+  std::string target_;     // the file replaced: path_, or what a symbolic link path_ names
+  std::string temporary_;  // empty when writing in place
+  bool writes_in_place_ = false;
   std::ofstream out_;
   bool committed_ = false;
 };

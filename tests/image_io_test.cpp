@@ -3,7 +3,10 @@
 // atomic-write guarantees of all three. Every round trip goes through a real file.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <csignal>
@@ -528,6 +531,39 @@ TEST(ImageIoAtomic, WriterDiscardsTheTemporaryWithoutCommit) {
   EXPECT_EQ(dir.entries(), (std::set<std::string>{"kept.txt"}));
   write_file_atomically(path, "third");
   EXPECT_EQ(file_contents(path), "third");
+}
+
+// `-o /dev/null` once put a regular file in place of /dev/null (the temporary renamed over
+// it). A named pipe stands in for the device here: it must stay a pipe and get the bytes.
+// The test holds it open for reading and writing, so that opening it to write never blocks
+// and the bytes wait in the pipe.
+TEST(ImageIoAtomic, DevicesAndPipesAreWrittenInPlace) {
+  TempDir dir;
+  const std::string pipe = dir.file("pipe");
+  ASSERT_EQ(::mkfifo(pipe.c_str(), 0600), 0) << std::strerror(errno);
+  const int held = ::open(pipe.c_str(), O_RDWR | O_NONBLOCK);
+  ASSERT_GE(held, 0) << std::strerror(errno);
+  write_file_atomically(pipe, "through the pipe");
+  EXPECT_TRUE(fs::is_fifo(pipe));
+  char received[64] = {};
+  const ssize_t n = ::read(held, received, sizeof received);
+  ::close(held);
+  EXPECT_EQ(std::string(received, n > 0 ? static_cast<std::size_t>(n) : 0), "through the pipe");
+  EXPECT_EQ(dir.entries(), (std::set<std::string>{"pipe"}));  // no temporary beside it
+}
+
+// A symbolic link stays a link; the file it names gets the new contents, atomically (its
+// temporary in that file's directory).
+TEST(ImageIoAtomic, SymbolicLinkStaysAndItsFileIsReplaced) {
+  TempDir dir;
+  fs::create_directory(dir.file("data"));
+  const std::string file = dir.file("data/colours.csv"), link = dir.file("colours.csv");
+  write_file_atomically(file, "old");
+  fs::create_symlink("data/colours.csv", link);
+  write_file_atomically(link, "new");
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(file_contents(file), "new");
+  EXPECT_EQ(dir.entries(), (std::set<std::string>{"colours.csv", "data"}));
 }
 
 }  // namespace
