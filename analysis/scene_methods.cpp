@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -47,10 +48,13 @@ struct SceneMethod {
 // method once, in turn (A B C … A B C …), so that a change in the machine's load over the
 // rounds reaches every method alike instead of whichever ran at that moment. A method's
 // measurement in a round renders it again until min_round_seconds have passed (at least once)
-// and keeps the means: a fast render is a few milliseconds, which one scheduling delay of a
-// thread can stretch by half. Per method, over the rounds: the spread of the shading time per
-// pixel and of the set-up time (planning, sampling spectra, integrating, tabulating: once per
-// scene, whatever its size), apart.
+// and keeps the fastest render: the time a render takes is its work plus whatever the machine
+// added (another process holding a core, a thread woken late), never less, so the least
+// disturbed of several renders is the one that measures the work (the minimum as the robust
+// estimator: Chen & Revels 2016, "Robust benchmarking in noisy environments", arXiv:1608.04295).
+// Per method, over the rounds: the spread of the shading time per pixel and of the set-up time
+// (planning, sampling spectra, integrating, tabulating: once per scene, whatever its size),
+// apart.
 struct Timed {
   Render render;  // the last of the runs
   TimingSpread shading_ns_per_pixel;      // wall time
@@ -68,18 +72,17 @@ std::vector<Timed> timed_interleaved(const std::vector<std::function<Render(cons
   for (std::size_t r = 0; r < std::max<std::size_t>(rounds, 1); ++r)
     for (std::size_t m = 0; m < runs.size(); ++m) {
       const auto start = Clock::now();
-      double shading_sum = 0, cpu_sum = 0, setup_sum = 0;
-      int renders = 0;
+      double fastest_shading = std::numeric_limits<double>::infinity(), fastest_cpu = fastest_shading,
+             fastest_setup = fastest_shading;
       do {
         last[m].emplace(runs[m](scene));
-        shading_sum += last[m]->pixel_seconds;
-        cpu_sum += last[m]->pixel_cpu_seconds;
-        setup_sum += last[m]->setup_seconds;
-        ++renders;
+        fastest_shading = std::min(fastest_shading, last[m]->pixel_seconds);
+        fastest_cpu = std::min(fastest_cpu, last[m]->pixel_cpu_seconds);
+        fastest_setup = std::min(fastest_setup, last[m]->setup_seconds);
       } while (std::chrono::duration<double>(Clock::now() - start).count() < min_round_seconds);
-      shading[m].push_back(shading_sum / renders);
-      cpu[m].push_back(cpu_sum / renders);
-      setups[m].push_back(setup_sum / renders * 1e9);
+      shading[m].push_back(fastest_shading);
+      cpu[m].push_back(fastest_cpu);
+      setups[m].push_back(fastest_setup * 1e9);
     }
   const double ns_per_second_pixel = 1e9 / (static_cast<double>(scene.width) * scene.height);
   const auto per_pixel = [&](const std::vector<double>& seconds) {

@@ -3,7 +3,7 @@
 // against the brute force at 1 nm (the spectral path on 1 nm over the scene's
 // range). Each method renders the whole image; its time per pixel is the median over rounds
 // of the shading time / pixels (the set-up apart), with the renderer's threads, the methods
-// measured interleaved (round r measures each in turn, renders repeated for at least
+// measured interleaved (round r measures each in turn: the fastest of the renders of at least
 // SceneMethodSettings::min_round_seconds) and the spread over the rounds kept beside the
 // median (MethodRow::ns_min, ns_max); ΔE00 over the covered pixels (CIELAB relative to the
 // display white E, as `specshade compare`).
@@ -31,7 +31,7 @@ struct SceneMethodSettings {
   int height = 0;
   std::size_t timing_runs = 5;  // median of this many rounds per method (>= 1)
   // A method's measurement in a round: renders repeated until this much wall time has passed
-  // (at least one render), their mean shading and set-up times kept.
+  // (at least one render), the fastest shading and set-up times kept.
   double min_round_seconds = 0.05;
   double exact_tolerance = 1e-3;
   std::uint64_t hero_seed = 2014;

@@ -240,8 +240,8 @@ Command add_bench_command(CLI::App& app) {
                       ->capture_default_str();
   auto* round_time =
       sub->add_option("--min-round-time", o->min_round_seconds,
-                      "Scenes, figures, scaling: seconds of renders per method in a round (at least one render; the mean "
-                      "is that round's time)")
+                      "Scenes, figures, scaling: seconds of renders per method in a round (at least one render; the "
+                      "fastest is that round's time)")
           ->check(CLI::Range(0.0, 60.0))
           ->capture_default_str();
   sub->add_option("--threads", o->threads, "Render threads (0: all cores)")->check(CLI::Range(0, 256))->capture_default_str();
