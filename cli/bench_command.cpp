@@ -48,6 +48,19 @@ struct BenchOptions {
   bool quick = false;
 };
 
+// The share of the wall time the shading threads were on a core — their CPU time ÷ (wall
+// time × threads), the median over the rows that have both: near 1 on a quiet machine, lower
+// when other processes held the cores, which stretches the wall times unevenly (the CPU times
+// much less). 0 when no row has both.
+double cores_share(const std::vector<MethodRow>& rows, int threads) {
+  std::vector<double> shares;
+  for (const MethodRow& r : rows)
+    if (r.cpu_ns_per_item > 0 && r.ns_per_spectrum > 0) shares.push_back(r.cpu_ns_per_item / (r.ns_per_spectrum * threads));
+  if (shares.empty()) return 0;
+  std::nth_element(shares.begin(), shares.begin() + static_cast<std::ptrdiff_t>(shares.size() / 2), shares.end());
+  return shares[shares.size() / 2];
+}
+
 // --quick: a first look in seconds — one timed run per method, small renders.
 void apply_quick(BenchOptions& o, bool width_given, bool height_given, bool tile_given, bool repeats_given,
                  bool round_time_given) {
@@ -326,6 +339,14 @@ Command add_bench_command(CLI::App& app) {
                                    "ms against {:.3g} ms)\n",
                                    exact->ns_per_spectrum / rgb->ns_per_spectrum, exact->cpu_ns_per_item / rgb->cpu_ns_per_item,
                                    exact->setup_ns * 1e-6, rgb->setup_ns * 1e-6);
+              const double share = cores_share(t.rows, thread_count(o->threads));
+              if (share > 0) {
+                out << fmt::format("shading threads on a core {:.0f} % of the wall time", 100 * share);
+                if (share < 0.9)
+                  out << ": other processes held the cores, the wall times (and the picks, made on them) are stretched "
+                         "unevenly; read the CPU times";
+                out << "\n";
+              }
               nlohmann::json rows = nlohmann::json::array();
               for (const MethodRow& r : t.rows) rows.push_back(method_json(r));
               nlohmann::json chosen = nlohmann::json::array();
@@ -340,6 +361,7 @@ Command add_bench_command(CLI::App& app) {
               }
               out << "\n";
               j["tables"].push_back({{"title", t.title}, {"unit", t.unit}, {"rows", rows}, {"picks", chosen}});
+              if (share > 0) j["tables"].back()["cores_share"] = share;
               report.add_heading(t.title);
               report.add_svg(pareto_plot(t.rows, t.title, t.unit + " (log)"));
               std::vector<std::vector<std::string>> cells;

@@ -129,6 +129,11 @@ TEST_F(CliBench, ScenesAndFiguresTablesWithPicks) {
     }
   }
   EXPECT_TRUE(exact_found);
+  // The shading threads' CPU time against wall time × threads: a share of the cores.
+  const double share = j["tables"][0]["cores_share"].get<double>();
+  EXPECT_GT(share, 0.0);
+  EXPECT_LE(share, 1.05);
+  EXPECT_NE(out.find("shading threads on a core"), std::string::npos) << out;
   // The pick for 1e-3 meets it and no row meeting it is faster.
   const auto& pick = j["tables"][0]["picks"][0];
   EXPECT_EQ(pick["tolerance"].get<double>(), 1e-3);
