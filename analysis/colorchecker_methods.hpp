@@ -118,6 +118,8 @@ struct MethodRow {
   // Scenes: the CPU time of the shading threads per pixel (median): the work, which a
   // competing process does not inflate as it does the wall time above. NaN elsewhere.
   double cpu_ns_per_item = std::numeric_limits<double>::quiet_NaN();
+  double cpu_ns_min = std::numeric_limits<double>::quiet_NaN();  // its spread over the runs
+  double cpu_ns_max = std::numeric_limits<double>::quiet_NaN();
   double delta_E00_mean = 0.0;   // against the 1 nm reference, over the reflectances
   double delta_E00_p95 = 0.0;    // numpy's linear percentile (error_statistics.hpp)
   double delta_E00_max = 0.0;

@@ -181,6 +181,8 @@ std::vector<MethodRow> evaluate_scene_methods(const Scene& scene_in, const Scene
     row.ns_max = t.shading_ns_per_pixel.max;
     row.setup_ns = t.setup_ns.median;
     row.cpu_ns_per_item = t.shading_cpu_ns_per_pixel.median;
+    row.cpu_ns_min = t.shading_cpu_ns_per_pixel.min;
+    row.cpu_ns_max = t.shading_cpu_ns_per_pixel.max;
     row.delta_E00_mean = e.mean;
     row.delta_E00_p95 = e.p95;
     row.delta_E00_max = e.max;

@@ -50,8 +50,9 @@ struct BenchOptions {
 
 // The share of the wall time the shading threads were on a core — their CPU time ÷ (wall
 // time × threads), the median over the rows that have both: near 1 on a quiet machine, lower
-// when other processes held the cores, which stretches the wall times unevenly (the CPU times
-// much less). 0 when no row has both.
+// when other processes held the cores or a render is so short that starting its threads is a
+// good part of it. Either stretches the wall times unevenly, the CPU times much less. 0 when no
+// row has both.
 double cores_share(const std::vector<MethodRow>& rows, int threads) {
   std::vector<double> shares;
   for (const MethodRow& r : rows)
@@ -59,6 +60,20 @@ double cores_share(const std::vector<MethodRow>& rows, int threads) {
   if (shares.empty()) return 0;
   std::nth_element(shares.begin(), shares.begin() + static_cast<std::ptrdiff_t>(shares.size() / 2), shares.end());
   return shares[shares.size() / 2];
+}
+
+// Below this share the wall times are too disturbed to rank the methods by.
+constexpr double kQuietCoresShare = 0.9;
+
+// The rows with their CPU times (median and spread) in place of the wall times, to rank them
+// when other processes held the cores.
+std::vector<MethodRow> ranked_by_cpu_time(std::vector<MethodRow> rows) {
+  for (MethodRow& r : rows) {
+    r.ns_per_spectrum = r.cpu_ns_per_item;
+    r.ns_min = r.cpu_ns_min;
+    r.ns_max = r.cpu_ns_max;
+  }
+  return rows;
 }
 
 // --quick: a first look in seconds — one timed run per method, small renders.
@@ -138,7 +153,10 @@ std::vector<std::string> method_cells(const MethodRow& r) {
 nlohmann::json method_json(const MethodRow& r) {
   return {{"method", r.name},        {"family", to_string(r.family)},   {"parameter", r.parameter},
           {"ns_per_item", r.ns_per_spectrum}, {"ns_per_item_min", r.ns_min}, {"ns_per_item_max", r.ns_max},
-          {"setup_ns", r.setup_ns}, {"cpu_ns_per_item", std::isfinite(r.cpu_ns_per_item) ? nlohmann::json(r.cpu_ns_per_item) : nlohmann::json()},
+          {"setup_ns", r.setup_ns},
+          {"cpu_ns_per_item", std::isfinite(r.cpu_ns_per_item) ? nlohmann::json(r.cpu_ns_per_item) : nlohmann::json()},
+          {"cpu_ns_per_item_min", std::isfinite(r.cpu_ns_min) ? nlohmann::json(r.cpu_ns_min) : nlohmann::json()},
+          {"cpu_ns_per_item_max", std::isfinite(r.cpu_ns_max) ? nlohmann::json(r.cpu_ns_max) : nlohmann::json()},
           {"dE00_mean", r.delta_E00_mean}, {"dE00_p95", r.delta_E00_p95},
           {"dE00_max", r.delta_E00_max}};
 }
@@ -340,18 +358,21 @@ Command add_bench_command(CLI::App& app) {
                                    exact->ns_per_spectrum / rgb->ns_per_spectrum, exact->cpu_ns_per_item / rgb->cpu_ns_per_item,
                                    exact->setup_ns * 1e-6, rgb->setup_ns * 1e-6);
               const double share = cores_share(t.rows, thread_count(o->threads));
+              const bool by_cpu_time = share > 0 && share < kQuietCoresShare;
               if (share > 0) {
                 out << fmt::format("shading threads on a core {:.0f} % of the wall time", 100 * share);
-                if (share < 0.9)
-                  out << ": other processes held the cores, the wall times (and the picks, made on them) are stretched "
-                         "unevenly; read the CPU times";
+                if (by_cpu_time)
+                  out << ": the threads waited for part of it (other processes on the cores, or renders too short for "
+                         "the threads' start), which stretches the wall times unevenly; the picks below are made on the "
+                         "CPU times";
                 out << "\n";
               }
+              const std::vector<Pick> table_picks = picks(by_cpu_time ? ranked_by_cpu_time(t.rows) : t.rows, o->tolerances);
               nlohmann::json rows = nlohmann::json::array();
               for (const MethodRow& r : t.rows) rows.push_back(method_json(r));
               nlohmann::json chosen = nlohmann::json::array();
-              out << "fastest meeting max ΔE00 <=";
-              for (const Pick& pick : picks(t.rows, o->tolerances)) {
+              out << (by_cpu_time ? "fastest by CPU time meeting max ΔE00 <=" : "fastest meeting max ΔE00 <=");
+              for (const Pick& pick : table_picks) {
                 out << fmt::format(" {}: {};", pick.tolerance, pick.text());
                 nlohmann::json tied_names = nlohmann::json::array();
                 for (const MethodRow& r : pick.tied) tied_names.push_back(r.name);
@@ -360,7 +381,8 @@ Command add_bench_command(CLI::App& app) {
                                   {"tied_with", tied_names}});
               }
               out << "\n";
-              j["tables"].push_back({{"title", t.title}, {"unit", t.unit}, {"rows", rows}, {"picks", chosen}});
+              j["tables"].push_back({{"title", t.title}, {"unit", t.unit}, {"rows", rows}, {"picks", chosen},
+                                     {"picks_by", by_cpu_time ? "cpu_time" : "wall_time"}});
               if (share > 0) j["tables"].back()["cores_share"] = share;
               report.add_heading(t.title);
               report.add_svg(pareto_plot(t.rows, t.title, t.unit + " (log)"));
@@ -368,11 +390,13 @@ Command add_bench_command(CLI::App& app) {
               for (const MethodRow& r : t.rows) cells.push_back(method_cells(r));
               report.add_table({"method", t.unit, "min–max of the runs", "set-up µs", "ΔE00 mean", "p95", "max"}, cells);
               std::vector<std::vector<std::string>> pick_cells;
-              for (const Pick& pick : picks(t.rows, o->tolerances))
+              for (const Pick& pick : table_picks)
                 pick_cells.push_back({table_number(pick.tolerance), pick.text(),
                                       pick.best ? table_number(pick.best->ns_per_spectrum) : "",
                                       pick.best ? table_number(pick.best->delta_E00_max) : ""});
-              report.add_table({"max ΔE00 tolerance", "fastest method meeting it", t.unit, "its max ΔE00"}, pick_cells);
+              report.add_table({"max ΔE00 tolerance", "fastest method meeting it",
+                                by_cpu_time ? "CPU " + t.unit : t.unit, "its max ΔE00"},
+                               pick_cells);
             }
             if (has("figures")) {
               err << "specshade bench: paper figures (at " << elapsed() << ")\n";

@@ -134,16 +134,22 @@ TEST_F(CliBench, ScenesAndFiguresTablesWithPicks) {
   EXPECT_GT(share, 0.0);
   EXPECT_LE(share, 1.05);
   EXPECT_NE(out.find("shading threads on a core"), std::string::npos) << out;
+  // Ranked on the CPU times exactly when the threads were off their cores for a tenth of the
+  // wall time or more (other processes, or renders as small as these, where starting the
+  // threads counts).
+  EXPECT_EQ(j["tables"][0]["picks_by"].get<std::string>(), share < 0.9 ? "cpu_time" : "wall_time");
+  EXPECT_EQ(out.find("fastest by CPU time") != std::string::npos, share < 0.9);
   // The pick for 1e-3 meets it and no row meeting it is faster.
   const auto& pick = j["tables"][0]["picks"][0];
   EXPECT_EQ(pick["tolerance"].get<double>(), 1e-3);
   ASSERT_TRUE(pick["method"].is_string());
+  const std::string ranked_on = share < 0.9 ? "cpu_ns_per_item" : "ns_per_item";
   double pick_ns = 0;
   for (const auto& r : rows)
-    if (r["method"] == pick["method"]) pick_ns = r["ns_per_item"].get<double>();
+    if (r["method"] == pick["method"]) pick_ns = r[ranked_on].get<double>();
   for (const auto& r : rows)
     if (r["dE00_max"].get<double>() <= 1e-3) {
-      EXPECT_GE(r["ns_per_item"].get<double>(), pick_ns) << r["method"];
+      EXPECT_GE(r[ranked_on].get<double>(), pick_ns) << r["method"];
     }
   // Ties: every row named is another one meeting the tolerance.
   ASSERT_TRUE(pick["tied_with"].is_array());
@@ -162,7 +168,7 @@ TEST_F(CliBench, ScenesAndFiguresTablesWithPicks) {
     EXPECT_GT(round["min"].get<double>(), 0.0) << f["figure"];
   }
   EXPECT_TRUE(std::filesystem::exists(path("report/index.html")));
-  EXPECT_NE(out.find("fastest meeting max ΔE00"), std::string::npos);
+  EXPECT_NE(out.find(share < 0.9 ? "fastest by CPU time meeting max ΔE00" : "fastest meeting max ΔE00"), std::string::npos);
 }
 
 TEST_F(CliBench, BatchSectionReportsTheRatioToThePlainProduct) {
